@@ -24,10 +24,7 @@ SOURCE = "computed by mrdamper.solvers.optimization.optimized_geometry (saturati
 
 
 def _search() -> dict[str, float]:
-    best = optimization.optimized_geometry()
-    values = {name: getattr(best, f"{name}_m") for name in GEOMETRY_PATHS if name != "rod_radius"}
-    values["rod_radius"] = best.core_radius_m / 2
-    return values
+    return optimization.optimized_geometry().design_lengths()
 
 
 def _cached(name: str, compute) -> dict[str, float]:  # noqa: ANN001 - a () -> dict[str, float]

@@ -19,12 +19,13 @@ def _pairs(values: tuple[complex, ...]) -> list[list[float]]:
 def control_report(*, duration_s: float | None = None) -> dict[str, object]:
     """The JSON of ``mrdamper control --json`` (shape fixed by issue 5); ``duration_s`` (s) per
     road, default the study's ``STUDY_DURATION_S``."""
-    from mrdamper.solvers import control_study, pid, thesis_plant  # noqa: PLC0415 - light --help
+    from mrdamper.reproduce import table_8_4  # noqa: PLC0415 - light --help
+    from mrdamper.solvers import control_study, pid, thesis_plant  # noqa: PLC0415
 
     duration_s = control_study.STUDY_DURATION_S if duration_s is None else duration_s
     summary = thesis_plant.thesis_transfer_function()
     design = pid.design_pid()
-    rows = control_study.run_study(duration_s=duration_s)
+    rows = table_8_4.run_study(duration_s=duration_s)
     keys = (
         "road", "controller", "overshoot_pct", "settling_time_s", "rms_accel_ms2",
         "weighted_rms_accel_ms2", "peak_force_N", "peak_current_A", "force_within_range",

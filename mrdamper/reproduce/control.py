@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from mrdamper.solvers import control_study, pid, semi_active, thesis_plant, valve
+from mrdamper.reproduce import table_8_4
+from mrdamper.solvers import pid, semi_active, thesis_plant, valve
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 
 NAME = "control"
@@ -22,9 +23,9 @@ def generate() -> str:
     """The Markdown report (deterministic: seeded roads, fixed design)."""
     summary = thesis_plant.thesis_transfer_function()
     design = pid.design_pid()
-    rows = control_study.run_study()
-    ideal = control_study.table_8_4(rows, "pid")
-    real = {r.road: r for r in control_study.table_8_4(rows, "pid-mr")}
+    rows = table_8_4.run_study()
+    ideal = table_8_4.table_8_4(rows, "pid")
+    real = {r.road: r for r in table_8_4.table_8_4(rows, "pid-mr")}
     g = design.gains
     zn = design.ziegler_nichols
     geometry, fluid = thesis_geometry(), calibrated_fluid()

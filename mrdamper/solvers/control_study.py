@@ -1,4 +1,4 @@
-"""Closed-loop study: every controller on the six thesis roads, and Table 8.4.
+"""One closed-loop run: a controller on a road and the row of metrics that judges it.
 
 Definitions (stated, because the thesis gives none for its non-step roads):
 
@@ -43,17 +43,6 @@ STUDY_DT_S = 1e-3
 STUDY_CONTROLLERS = CONTROLLER_NAMES
 CONTROLLER_SETTINGS = ("lag_s", "skyhook_ns_per_m", "groundhook_ns_per_m", "max_current_a", "volts_per_amp")
 
-# Table 8.4: uncontrolled / controlled overshoot and % improvement, by our road names.
-THESIS_TABLE_8_4 = {
-    "step": (68.97, 30.85, 55.27),
-    "sine": (22.39, 4.039, 81.96),
-    "white-noise": (3.271, 1.424, 56.47),
-    "uniform": (113.4, 43.55, 61.60),
-    "mixed": (112.6, 43.34, 61.50),
-    "iso-8608": (5.019, 4.121, 17.89),
-}
-
-
 @dataclass(frozen=True)
 class StudyRow:
     """One (road, controller) result; units in the field names (see module docstring)."""
@@ -79,7 +68,7 @@ class StudyRow:
         return asdict(self)
 
 
-class _GridRoad(roads.SteppedRoad):
+class GridRoad(roads.SteppedRoad):
     """Scalar elevation looked up on the step grid (what PID/LQR ask for every step)."""
 
     def __init__(self, road: roads.Road, duration_s: float, dt_s: float) -> None:
@@ -116,7 +105,7 @@ def run_one(
     if road is None:
         road = roads.make_road(road_name, **roads.select_parameters(road_name, seed=seed))
     if not isinstance(road, roads.SteppedRoad):  # the controller's r(t) is looked up on the shared grid
-        road = _GridRoad(road, duration_s, dt_s)
+        road = GridRoad(road, duration_s, dt_s)
     controller = build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
                                   **settings)
     response = quarter_car.simulate(car, controller.damper, road, duration_s=duration_s, dt_s=dt_s, controller=controller)
@@ -164,50 +153,3 @@ def _row(road_name: str, name: str, r: quarter_car.Response, controller: object,
         active_fraction=active,
         bounded=bounded,
     )
-
-
-def run_study(
-    *,
-    road_names: tuple[str, ...] = roads.THESIS_ROADS,
-    controllers: tuple[str, ...] = STUDY_CONTROLLERS,
-    duration_s: float = STUDY_DURATION_S,
-    dt_s: float = STUDY_DT_S,
-) -> list[StudyRow]:
-    """Every controller on every road (the random roads sampled once per road)."""
-    rows = []
-    for road_name in road_names:
-        road = _GridRoad(roads.make_road(road_name), duration_s, dt_s)
-        for name in controllers:
-            rows.append(run_one(road_name, name, road=road, duration_s=duration_s, dt_s=dt_s)[0])
-    return rows
-
-
-@dataclass(frozen=True)
-class Table84Row:
-    """Table 8.4, thesis beside ours: overshoot uncontrolled/controlled (%), improvement (%)."""
-
-    road: str
-    thesis_uncontrolled: float
-    thesis_controlled: float
-    thesis_improvement: float
-    uncontrolled: float
-    controlled: float
-    improvement: float
-    controlled_settling_s: float | None
-
-
-def table_8_4(rows: list[StudyRow], controller: str = "pid") -> list[Table84Row]:
-    """Controlled (``controller``) against uncontrolled (``none``) overshoot per road."""
-    by = {(r.road, r.controller): r for r in rows}
-    out = []
-    for road_name, (tu, tc, ti) in THESIS_TABLE_8_4.items():
-        if (road_name, "none") not in by or (road_name, controller) not in by:
-            continue
-        u, c = by[(road_name, "none")], by[(road_name, controller)]
-        out.append(
-            Table84Row(
-                road_name, tu, tc, ti, u.overshoot_pct, c.overshoot_pct,
-                100.0 * (u.overshoot_pct - c.overshoot_pct) / u.overshoot_pct, c.settling_time_s,
-            )
-        )
-    return out

@@ -258,10 +258,7 @@ def generated_geometry(paths: Mapping[str, str]) -> dict[str, tuple[float, str, 
     """What a variant generator returns for the robust design: {paths[name]: (metres, "m", source)}
     for ``piston_radius``, ``core_radius``, ``pole_length``, ``gap``, ``cylinder_thickness`` and
     ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each."""
-    best = robust_design().geometry
-    values = {name: getattr(best, f"{name}_m") for name in ("piston_radius", "core_radius", "pole_length", "gap",
-                                                             "cylinder_thickness")}
-    values["rod_radius"] = best.core_radius_m / 2
+    values = robust_design().geometry.design_lengths()
     missing = sorted(set(values) - set(paths))
     if missing:
         raise ParameterError(f"needs a value path for {', '.join(missing)}", element="paths")

@@ -7,13 +7,14 @@ import json
 import pytest
 
 from mrdamper.cli import main
-from mrdamper.solvers import control_study, pid
+from mrdamper.reproduce import table_8_4
+from mrdamper.solvers import pid
 
 
 def test_control_json_has_the_documented_keys(monkeypatch, capsys) -> None:
-    real = control_study.run_study
+    real = table_8_4.run_study
     monkeypatch.setattr(
-        control_study, "run_study", lambda **kw: real(road_names=("step",), controllers=("none", "pid"), **kw)
+        table_8_4, "run_study", lambda **kw: real(road_names=("step",), controllers=("none", "pid"), **kw)
     )
     assert main(["control", "--json", "--duration", "1"]) == 0
     report = json.loads(capsys.readouterr().out)
