@@ -59,7 +59,7 @@ def usages() -> list[ConstraintUsage]:
             stiffness="PAR-SPRING-RATE.stiffness", sprung_mass="QuarterCar.design_corner_mass",
             spring_force="PAR-SPRING-FORCE.force"),
         use("PAR-CURRENT-FOR-FORCE", "CurrentForForce", "MRDamper.Electromagnet.Coil",
-            name="coil current for the required on-state force", required_force="PAR-DAMPING-RANGE.force_max",
+            name="coil current for the required on-state force", required_force="PAR-REQUIRED-FORCE.force_on",
             velocity="MRDamper.design_velocity", viscosity="MRDamper.Fluid.viscosity",
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
             turns="MRDamper.Electromagnet.Coil.turns", **GEOMETRY),

@@ -29,6 +29,12 @@ def _damping_range(spring_force: float, ratio_min: float, ratio_max: float) -> d
     return {"force_min": low, "force_max": high}
 
 
+def _required_damping(ratio_min: float, ratio_max: float, velocity: float, stiffness: float,
+                      sprung_mass: float) -> dict[str, float]:
+    return {"force_off": spring.damping_force_for_ratio(ratio_min, velocity, stiffness, sprung_mass),
+            "force_on": spring.damping_force_for_ratio(ratio_max, velocity, stiffness, sprung_mass)}
+
+
 def _piston_velocity(amplitude: float, frequency: float) -> dict[str, float]:
     return {"velocity": spring.max_piston_velocity(amplitude, frequency)}
 
@@ -50,6 +56,11 @@ def constraints() -> list[ConstraintBlock]:
                    inputs={"spring_force": "N", "ratio_min": "", "ratio_max": ""},
                    outputs={"force_min": "N", "force_max": "N"},
                    equation="F_min = zeta_min F_max; F_max,d = zeta_max F_max  (4.6)-(4.7)"),
+        constraint("RequiredDampingForce", _required_damping, name="Damping force for the damping-ratio limits",
+                   inputs={"ratio_min": "", "ratio_max": "", "velocity": "m/s", "stiffness": "N/m",
+                           "sprung_mass": "kg"},
+                   outputs={"force_off": "N", "force_on": "N"},
+                   equation="F = zeta 2 sqrt(K_s M_s) v: (4.6)-(4.7) read as c / c_crit (the thesis: zeta F_max)"),
         constraint("PistonVelocity", _piston_velocity, name="Maximum piston velocity",
                    inputs={"amplitude": "m", "frequency": "Hz"}, outputs={"velocity": "m/s"},
                    equation="|v|max = A 2 pi f_r  (4.8)-(4.10)"),
@@ -68,6 +79,10 @@ def usages() -> list[ConstraintUsage]:
         use("PAR-DAMPING-RANGE", "DampingForceRange", "MRDamper", name="required damping force range",
             spring_force="PAR-SPRING-FORCE.force", ratio_min="QuarterCar.damping_ratio_min",
             ratio_max="QuarterCar.damping_ratio_max"),
+        use("PAR-REQUIRED-FORCE", "RequiredDampingForce", "MRDamper", name="damping force the ratio limits ask for",
+            ratio_min="QuarterCar.damping_ratio_min", ratio_max="QuarterCar.damping_ratio_max",
+            velocity="MRDamper.design_velocity", stiffness="PAR-SPRING-RATE.stiffness",
+            sprung_mass="QuarterCar.design_corner_mass"),
         use("PAR-PISTON-VELOCITY", "PistonVelocity", "MRDamper.MotionModule", name="maximum piston velocity",
             amplitude="Road.bump_amplitude", frequency="Road.bump_frequency"),
         use("PAR-RIDE-FREQUENCY", "RideFrequency", "QuarterCar", name="ride frequency of the plant",

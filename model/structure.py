@@ -11,7 +11,7 @@ in docs/reproduction-design.md, not a measurement.
 from __future__ import annotations
 
 from mrdamper.solvers import semi_active
-from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, MM
+from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, MM, SYMBOLS
 from mrdamper.solvers.optimization import DESIGN_ENVELOPE_M
 from mrdamper.sysml.elements import Block, Part, ValueProperty
 
@@ -31,8 +31,9 @@ def _block(id: str, name: str, doc: str, parts: dict[str, str] | None = None, va
     )
 
 
-def _design_value(name: str, variable: str, symbol: str) -> ValueProperty:
-    """A geometric design variable: its envelope is the optimizer's (one declaration)."""
+def _design_value(name: str, variable: str) -> ValueProperty:
+    """A geometric design variable: its symbol and envelope are the solver's (one declaration)."""
+    symbol = SYMBOLS[variable]
     low, high = DESIGN_ENVELOPE_M[variable]
     box_low, box_high = DEFAULT_BOUNDS_M[variable]
     return value(name, "m", None, f"{symbol}; envelope {low / MM:g}-{high / MM:g} mm (thesis box "
@@ -118,14 +119,14 @@ def blocks() -> list[Block]:
                {"piston": "MRDamper.Geometry.Piston", "cylinder": "MRDamper.Geometry.Cylinder",
                 "gap": "MRDamper.Geometry.Gap"}),
         _block("MRDamper.Geometry.Piston", "Piston", "Piston with the coil in its core.",
-               values=[_design_value("radius", "piston_radius_m", "R"),
-                       _design_value("core_radius", "core_radius_m", "Rc"),
-                       _design_value("pole_length", "pole_length_m", "L"),
+               values=[_design_value("radius", "piston_radius_m"),
+                       _design_value("core_radius", "core_radius_m"),
+                       _design_value("pole_length", "pole_length_m"),
                        value("rod_radius", "m", None, "piston rod, Rc / 2: read from Rc^2/4 of (4.26)")]),
         _block("MRDamper.Geometry.Cylinder", "Cylinder", "Damper tube, the outer flux return.",
-               values=[_design_value("thickness", "cylinder_thickness_m", "t")]),
+               values=[_design_value("thickness", "cylinder_thickness_m")]),
         _block("MRDamper.Geometry.Gap", "Annular gap", "MR valve between piston and cylinder.",
-               values=[_design_value("thickness", "gap_m", "g")]),
+               values=[_design_value("thickness", "gap_m")]),
         _block("MRDamper.MotionModule", "Piston displacement and velocity module",
                "Relates suspension motion to piston stroke and velocity, thesis (4.8)-(4.10)."),
     ]

@@ -2,35 +2,55 @@
 
 ``optimized-geometry``: the saturation-aware optimizer's design
 (:func:`mrdamper.solvers.optimization.optimized_geometry`, deterministic), never typed in;
-docs/reproduction-design.md explains why it lies outside the thesis's search box. The search
-takes seconds, so its result is kept in the evaluation cache folder, content-addressed by the
-source of the solvers (any change of the optimizer or the physics it calls reruns it). The
+docs/reproduction-design.md explains why it lies outside the thesis's search box. Its force
+targets come from the model's values (:func:`design_targets`), so a heavier corner or another
+damping-ratio limit redesigns the damper. The search takes seconds, so its result is kept in
+the evaluation cache folder, content-addressed by those targets and the source of the solvers
+(any change of the optimizer or the physics it calls reruns it). The
 variants themselves are data: ``variants/*.yaml``.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Callable
 from pathlib import Path
 
-from mrdamper.solvers import optimization, robust_design
+from mrdamper.solvers import optimization, robust_design, spring
 from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
 
 from .structure import GEOMETRY_PATHS
 
+ModelValue = Callable[[str, str], float]  # read(value path, unit): what a generator is given
 CACHE_ENV = "MRDAMPER_CACHE_DIR"  # as for verification; else .mrdamper-cache beside model/
 
 SOURCE = "computed by mrdamper.solvers.optimization.optimized_geometry (saturation-aware optimum)"
 
 
-def _search() -> dict[str, float]:
-    return optimization.optimized_geometry().design_lengths()
+#: what the optimizer's force targets are made of: model value path and the unit it is read in
+TARGET_VALUES = {"ride_frequency": ("QuarterCar.ride_frequency_target", "Hz"),
+                 "corner_mass": ("QuarterCar.design_corner_mass", "kg"),
+                 "motion_ratio": ("QuarterCar.motion_ratio", ""),
+                 "ratio_min": ("QuarterCar.damping_ratio_min", ""),
+                 "ratio_max": ("QuarterCar.damping_ratio_max", ""),
+                 "velocity": ("MRDamper.design_velocity", "m/s")}
 
 
-def _cached(name: str, compute) -> dict[str, float]:  # noqa: ANN001 - a () -> dict[str, float]
+def design_targets(read: ModelValue) -> tuple[tuple[float, float], float]:
+    """((off-state minimum, on-state minimum) in N, design velocity in m/s) from the model's
+    values: the forces whose damping F / v gives the design corner the model's damping-ratio
+    limits as c / c_crit (the reading PAR-REALISED-DAMPING checks, REQ-SYS-003/004)."""
+    v = {name: read(path, unit) for name, (path, unit) in TARGET_VALUES.items()}
+    stiffness = spring.spring_rate(v["ride_frequency"], v["corner_mass"], v["motion_ratio"])  # (4.3)
+    forces = tuple(spring.damping_force_for_ratio(v[ratio], v["velocity"], stiffness, v["corner_mass"])
+                   for ratio in ("ratio_min", "ratio_max"))
+    return (forces[0], forces[1]), v["velocity"]
+
+
+def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) -> dict[str, float]:
     folder = Path(os.environ.get(CACHE_ENV) or Path(__file__).resolve().parents[1] / ".mrdamper-cache")
     cache = EvaluationCache(folder)
-    key = f"generator:{name}:" + source_digest([Path(optimization.__file__).resolve().parent])
+    key = f"generator:{name}:{inputs!r}:" + source_digest([Path(optimization.__file__).resolve().parent])
     hit = cache.get(key)
     if hit is not None:
         return dict(hit[0])
@@ -39,21 +59,27 @@ def _cached(name: str, compute) -> dict[str, float]:  # noqa: ANN001 - a () -> d
     return values
 
 
-def optimized_geometry() -> dict[str, tuple[float, str, str]]:
-    """{value path: (metres, "m", source)} of the optimized design variables and rod radius."""
-    values = _cached("optimized-geometry", _search)
+def optimized_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
+    """{value path: (metres, "m", source)} of the optimized design variables and rod radius,
+    for the force targets of :func:`design_targets`."""
+    forces, velocity = design_targets(read)
+    values = _cached("optimized-geometry", (forces, velocity),
+                     lambda: optimization.optimized_geometry(forces, velocity).design_lengths())
     return {GEOMETRY_PATHS[name]: (value, "m", SOURCE) for name, value in values.items()}
 
 
-def _robust_search() -> dict[str, float]:
-    return {path: value for path, (value, _, _) in robust_design.generated_geometry(GEOMETRY_PATHS).items()}
-
-
-def robust_geometry() -> dict[str, tuple[float, str, str]]:
+def robust_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
     """{value path: (metres, "m", source)} of the chance-constrained design
     (:func:`mrdamper.solvers.robust_design.robust_design`: every constraint kept with k-sigma
-    margins under the default tolerances, checked by sampling)."""
-    values = _cached("robust-geometry", _robust_search)
+    margins under the default tolerances, checked by sampling), for the force targets of
+    :func:`design_targets`."""
+    forces, velocity = design_targets(read)
+
+    def compute() -> dict[str, float]:
+        generated = robust_design.generated_geometry(GEOMETRY_PATHS, forces, velocity)
+        return {path: value for path, (value, _, _) in generated.items()}
+
+    values = _cached("robust-geometry", (forces, velocity), compute)
     return {path: (value, "m", robust_design.SOURCE) for path, value in values.items()}
 
 

@@ -107,6 +107,7 @@ def _fem_section(geometries: dict[str, DamperGeometry]) -> list[str]:
         *(_fem_row(name, i, *results) for (name, i), results in solved.items()),
     ]
     opt, bh = at_2a["optimized"], solved["optimized", 2.0][1]
+    need = optimization.saturation_aware_problem().min_on_state_force_n  # REQ-DMP-002, (4.7) as c / c_crit
     steel = opt.steel_section_max_t
     failing = [name for name, w in worst.items() if w > bound]
     lines += [
@@ -116,8 +117,9 @@ def _fem_section(geometries: dict[str, DamperGeometry]) -> list[str]:
         + f") from the field solution, against the {bound:g} % the design's forces are held to",
         f"(REQ-CMP-020 {'fails on ' + ' and '.join(failing) if failing else 'passes on every geometry'}). "
         f"For the optimized design the on-state force is {opt.force_on_n:.0f} N",
-        f"in the field solution against the network's {bh.total_n:.0f} N, a margin of {opt.force_on_n - 2150:+.0f} N "
-        f"instead of {bh.total_n - 2150:+.0f} N over 2150 N.",
+        f"in the field solution against the network's {bh.total_n:.0f} N, a margin of {opt.force_on_n - need:+.0f} N "
+        f"instead of {bh.total_n - need:+.0f} N over {need:.0f} N (REQ-DMP-002"
+        + ("; it would fail in the field solution)." if opt.force_on_n < need else ")."),
         f"Its steel carries up to {steel:.2f} T over a section (core {opt.steel_mean_flux_density_t['core']:.2f} T, "
         f"wall {opt.steel_mean_flux_density_t['cylinder']:.2f} T: they also carry",
         f"the leakage flux) where the B-H network says {bh.magnetic.steel_max_flux_density_t:.2f} T, so REQ-CMP-003 "
@@ -145,7 +147,9 @@ def generate() -> str:
     opt = optimization.optimize()
     thesis_ev = optimization.evaluate(geo)
     aware = optimization.saturation_aware_problem()
-    box_aware = optimization.optimize(problem=optimization.saturation_aware_problem(optimization.DEFAULT_BOUNDS_M), min_step=1e-4)
+    thesis_targets = (optimization.MIN_OFF_STATE_FORCE_N, optimization.MIN_ON_STATE_FORCE_N)
+    box_problem = optimization.saturation_aware_problem(optimization.DEFAULT_BOUNDS_M, force_range_n=thesis_targets)
+    box_aware = optimization.optimize(problem=box_problem, min_step=1e-4)
     bound = design_report.thesis_box_bound()
     best = optimization.optimized_design()
     rep = design_report.design_report(best.geometry, aware)
@@ -180,6 +184,10 @@ def generate() -> str:
         _row("spring force (N)", 3306, sp["max_force_N"], "Ms MR^2 = 508.8 kg back-solved from 3306 N (calibration, see spring.py)"),
         _row("min damping force (N)", 826, sp["force_range_N"][0], "0.25 x spring force; the thesis's 726 N is a slip"),
         _row("max damping force (N)", 2150, sp["force_range_N"][1], "0.65 x spring force"),
+        _row("min damping force as c / c_crit (N)", 826, aware.min_off_state_force_n,
+             "(4.6) read as 0.25 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target (826 N gives zeta 0.215)"),
+        _row("max damping force as c / c_crit (N)", 2150, aware.min_on_state_force_n,
+             "(4.7) read as 0.65 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target (2150 N gives zeta 0.56)"),
         _row("max piston velocity (m/s)", 0.528, sp["velocity_m_per_s"], "7 cm at 1.2 Hz; the thesis rounds to 0.5 m/s, which we use for forces"),
         _row("gap flux density at 2 A (T)", 1.3039, on.gap_flux_density_t, "fitted exactly: it fixes N (calibration datum)"),
         _row("force at 0 A, text / fig. 4.4 (N)", 821.9, off.total_n, "we fit Table 4.1's 829.1 N; the text's 821.9 N is 0.9 % lower"),
@@ -296,7 +304,7 @@ def generate() -> str:
         f"field force of {bound.needed_field_force_n:.0f} N. Over a {bound.grid_points}-point grid of the thesis box",
         f"(Tables 4.1/4.2: R 15-21, Rc 6-9, L 12-14.5, g 1.0-1.3, t 7-10 mm) the bound is at most {bound.max_field_force_n:.0f} N",
         "(at R/Rc/L/g/t = " + "/".join(f"{v / MM:g}" for v in bound.max_field_force_at) + " mm), a third of what is",
-        "needed. The saturation-aware search over the box ends infeasible (on-state margin",
+        "needed. The saturation-aware search over the box, with these targets, ends infeasible (on-state margin",
         f"{box_aware.best.margins['on_state_force_N']:+.0f} N, steel margin {box_aware.best.margins['steel_flux_density_T']:+.2f} T). If the off-state cap is dropped",
         f"the bound (largest viscous plus field force, {bound.max_on_state_force_n:.0f} N) no longer excludes the box by",
         "itself: a small gap buys 2150 N from viscous force alone, i.e. a near-passive damper.",
@@ -326,7 +334,9 @@ def generate() -> str:
         "",
         "## Saturation-aware optimization (the `optimized` variant)",
         "",
-        "Problem: (4.33) as above subject to (4.34) and the 826-867 N off-state window, plus no steel",
+        f"Problem: (4.33) as above subject to (4.34), with (4.6)-(4.7) read as damping ratios c / c_crit of the",
+        f"corner: the off-state force in {aware.min_off_state_force_n:.0f}-{aware.max_off_state_force_n:.0f} N (zeta 0.25 and the 5 % tolerance) and the",
+        f"on-state force >= {aware.min_on_state_force_n:.0f} N (zeta 0.65), F_t = {aware.target_force_n:.0f} N, D_t = {aware.target_dynamic_range:.3f}; plus no steel",
         "link above 1.5 T at 2 A, the on-state force, B_gap and steel densities from the nonlinear",
         "circuit, the calibrated coil (N turns, z 10 mm) fitting its window (R - Rc) z at <= 12 A/mm^2",
         "(fill 0.6), and an outer diameter 2 (R + g + t) <= 80 mm. Searched over the design envelope",
@@ -342,15 +352,16 @@ def generate() -> str:
         elo, ehi = aware.bounds[n]
         lines.append(f"| {SYMBOLS[n]} | {lo / MM:g}-{hi / MM:g} | {elo / MM:g}-{ehi / MM:g} | {getattr(best.geometry, n) / MM:.3f} |")
     m = rep["margins"]
+    r_room = aware.bounds["piston_radius_m"][1] - best.geometry.piston_radius_m
     lines += [
         "",
         f"{best.evaluations} evaluations (`optimization.optimized_design()`, cached; timing: `benchmarks/design.py`).",
         "",
         "| Quantity | Optimum | Limit | Margin | Thesis geometry |",
         "|---|---|---|---|---|",
-        f"| off-state force, 0 A (N) | {rep['off_state_force_N']:.1f} | >= 826 (and <= 867) | {m['off_state_force_N']:+.1f} ({m['off_state_force_cap_N']:+.2f} to the cap) | {thesis_rep['off_state_force_N']:.1f} |",
-        f"| on-state force, 2 A, nonlinear (N) | {rep['nonlinear']['on_state_force_N']:.1f} | >= 2150 | {m['on_state_force_N']:+.1f} | {thesis_rep['nonlinear']['on_state_force_N']:.1f} |",
-        f"| on-state force, 2 A, linear (N) | {rep['linear']['on_state_force_N']:.1f} | (thesis model) | {rep['linear']['on_state_force_N'] - 2150:+.1f} | {thesis_rep['linear']['on_state_force_N']:.1f} |",
+        f"| off-state force, 0 A (N) | {rep['off_state_force_N']:.1f} | >= {aware.min_off_state_force_n:.0f} (and <= {aware.max_off_state_force_n:.0f}) | {m['off_state_force_N']:+.1f} ({m['off_state_force_cap_N']:+.2f} to the cap) | {thesis_rep['off_state_force_N']:.1f} |",
+        f"| on-state force, 2 A, nonlinear (N) | {rep['nonlinear']['on_state_force_N']:.1f} | >= {aware.min_on_state_force_n:.0f} | {m['on_state_force_N']:+.1f} | {thesis_rep['nonlinear']['on_state_force_N']:.1f} |",
+        f"| on-state force, 2 A, linear (N) | {rep['linear']['on_state_force_N']:.1f} | (thesis model) | {rep['linear']['on_state_force_N'] - aware.min_on_state_force_n:+.1f} | {thesis_rep['linear']['on_state_force_N']:.1f} |",
         f"| gap flux density, nonlinear (T) | {rep['nonlinear']['gap_flux_density_T']:.3f} | (0, 1.5] | {m['gap_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['gap_flux_density_T']:.3f} |",
         f"| steel max flux density, nonlinear (T) | {rep['nonlinear']['steel_max_flux_density_T']:.3f} | <= 1.5 | {m['steel_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['steel_max_flux_density_T']:.3f} |",
         f"| steel max flux density, linear (T) | {rep['linear']['steel_max_flux_density_T']:.3f} | (not the constraint) | - | {thesis_rep['linear']['steel_max_flux_density_T']:.3f} |",
@@ -359,7 +370,9 @@ def generate() -> str:
         f"| dynamic range, nonlinear | {rep['nonlinear']['dynamic_range']:.3f} | - | - | {thesis_rep['nonlinear']['dynamic_range']:.3f} |",
         "",
         "Reading: the optimum sits on the off-state cap, the coil current density and the package",
-        "diameter, with R at the envelope's top; the steel is below its knee in the nonlinear circuit",
+        "diameter" + (", with R at the envelope's top" if r_room < 1e-5 else
+                      f", R {r_room / MM:.2f} mm below the envelope's top")
+        + "; the steel is below its knee in the nonlinear circuit",
         "(the linear circuit, which ignores saturation, would put the core above 2 T, so the linear",
         "force is the optimistic one). The objective only rewards force, so the package limit is what",
         "stops the search; a smaller body may meet every constraint too, with less force margin",

@@ -25,6 +25,8 @@ from mrdamper.solvers.geometry import (
 )
 from mrdamper.solvers.optimization import (
     MAX_STEEL_FLUX_DENSITY_T,
+    MIN_OFF_STATE_FORCE_N,
+    MIN_ON_STATE_FORCE_N,
     DesignProblem,
     evaluate,
     outer_diameter,
@@ -104,10 +106,13 @@ def thesis_box_bound(
     depend on the current, so F_on = F_off + F_tau: with F_off under the cap (826 N + 5 %)
     F_tau must reach 2150 N - cap. The bound is maximized on a ``points``^5 grid (it is
     smooth and varies by a few percent between grid nodes; the result is reported with the
-    margin to what is needed).
+    margin to what is needed). The default problem is the saturation-aware one with the thesis's
+    own force targets (826/2150 N), so the bound answers for the thesis's reading; the c / c_crit
+    targets of the ``optimized`` design (959/2494 N) ask for more still.
     """
     fluid = calibrated_fluid() if fluid is None else fluid
-    problem = saturation_aware_problem(bounds) if problem is None else problem
+    if problem is None:
+        problem = saturation_aware_problem(bounds, force_range_n=(MIN_OFF_STATE_FORCE_N, MIN_ON_STATE_FORCE_N))
     limit = problem.max_steel_flux_density_t or MAX_STEEL_FLUX_DENSITY_T
     cap = problem.max_off_state_force_n
     axes = [[float(v) for v in np.linspace(*bounds[n], points)] for n in DESIGN_VARIABLES]

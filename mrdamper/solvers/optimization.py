@@ -32,6 +32,9 @@ core, which no steel carries. :func:`saturation_aware_problem` adds to (4.34)
   :data:`MAX_COIL_CURRENT_DENSITY_A_PER_M2`); without it the search shrinks the coil
   window to nothing to widen the core;
 - package: outer diameter 2 (R + g + t) <= 80 mm (:data:`MAX_OUTER_DIAMETER_M`);
+- force range: (4.6)-(4.7) read as damping ratios c / c_crit of the corner (F = zeta 2
+  sqrt(K_s M_s) v: 959 N off, 2494 N on at 0.5 m/s) instead of the thesis's zeta x F_max
+  (826/2150 N), which would give the corner only zeta 0.215/0.56 (REQ-SYS-003/004);
 
 and searches the wider :data:`DESIGN_ENVELOPE_M`. :func:`thesis_box_bound` shows that the
 thesis box (Tables 4.1/4.2) admits no such design, :func:`optimized_design` is the design of
@@ -51,7 +54,8 @@ from types import MappingProxyType
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import magnetic, valve
+from mrdamper.solvers import magnetic, spring, valve
+from mrdamper.solvers._checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.geometry import (
@@ -62,6 +66,7 @@ from mrdamper.solvers.geometry import (
 )
 from mrdamper.solvers.pattern_search import hooke_jeeves
 
+# the thesis's own problem (Tables 4.1/4.2); the saturation-aware one reads (4.6)-(4.7) as c / c_crit
 MIN_OFF_STATE_FORCE_N = 826.0  # (4.6): 0.25 x 3306 N (826 N reading, not 726 N)
 MIN_ON_STATE_FORCE_N = 2150.0  # (4.7)
 OFF_STATE_TOLERANCE = 0.05  # section 4.2: "a tolerance of 5 percent" on the off-state force
@@ -172,11 +177,30 @@ class DesignProblem:
 
 def saturation_aware_problem(
     bounds: dict[str, tuple[float, float]] | MappingProxyType | None = None,
+    *,
+    force_range_n: tuple[float, float] | None = None,
+    velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
 ) -> DesignProblem:
     """(4.33)-(4.34) plus steel <= 1.5 T and the coil fit, nonlinear circuit; over
-    :data:`DESIGN_ENVELOPE_M` unless ``bounds`` is given (e.g. the thesis box)."""
+    :data:`DESIGN_ENVELOPE_M` unless ``bounds`` is given (e.g. the thesis box).
+
+    ``force_range_n`` (N) is the off-state minimum (the 5 % tolerance above it is the cap) and
+    the on-state minimum at ``velocity_m_per_s`` (m/s); by default the damping ratios 0.25 and
+    0.65 of the section 4.3 corner read as c / c_crit (959/2494 N at 0.5 m/s,
+    :func:`mrdamper.solvers.spring.realised_force_range`), not the thesis's zeta x F_max
+    (826/2150 N, which give that corner 0.215/0.56). The model passes its own values.
+    """
+    low, high = spring.realised_force_range(velocity_m_per_s) if force_range_n is None else force_range_n
+    positive("off-state force", low)
+    positive("on-state force", high)
     return DesignProblem(
         bounds=dict(DESIGN_ENVELOPE_M if bounds is None else bounds),
+        velocity_m_per_s=velocity_m_per_s,
+        min_off_state_force_n=low,
+        max_off_state_force_n=low * (1 + OFF_STATE_TOLERANCE),
+        min_on_state_force_n=high,
+        target_force_n=high,
+        target_dynamic_range=high / low,
         magnetic_model="nonlinear",
         max_steel_flux_density_t=MAX_STEEL_FLUX_DENSITY_T,
         max_coil_current_density_a_per_m2=MAX_COIL_CURRENT_DENSITY_A_PER_M2,
@@ -433,18 +457,25 @@ def pareto_front(
 
 
 # ---------------------------------------------------------------- saturation-aware design
-@functools.lru_cache(maxsize=1)
-def optimized_design() -> OptimizationResult:
+@functools.lru_cache(maxsize=8)
+def optimized_design(
+    force_range_n: tuple[float, float] | None = None,
+    velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+) -> OptimizationResult:
     """The design of the project's ``optimized`` variant (cached, deterministic).
 
-    Hooke-Jeeves search of (4.33) under :func:`saturation_aware_problem` over
+    Hooke-Jeeves search of (4.33) under :func:`saturation_aware_problem` (with these force
+    targets in N at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's) over
     :data:`DESIGN_ENVELOPE_M`, z and N from the default calibration. The geometry is
-    ``optimized_design().geometry`` (a :class:`DamperGeometry`); see
-    :func:`optimized_geometry`.
+    ``optimized_design().geometry`` (a :class:`DamperGeometry`); see :func:`optimized_geometry`.
     """
-    return optimize(problem=saturation_aware_problem(), min_step=1e-4)
+    problem = saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
+    return optimize(problem=problem, min_step=1e-4)
 
 
-def optimized_geometry() -> DamperGeometry:
-    """``optimized_design().geometry``: the geometry of the ``optimized`` variant."""
-    return optimized_design().geometry
+def optimized_geometry(
+    force_range_n: tuple[float, float] | None = None,
+    velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+) -> DamperGeometry:
+    """``optimized_design(...).geometry``: the geometry of the ``optimized`` variant."""
+    return optimized_design(force_range_n, velocity_m_per_s).geometry

@@ -11,10 +11,10 @@ sampling (not by linearization):
    ``max(0, m_nominal - mean(m)) + k std(m)`` (the first term is the bias of one-sided inputs:
    a warm coil only lowers the current);
 2. rerun :func:`~mrdamper.solvers.optimization.optimize` on the problem with each limit moved
-   inward by its shift: F_off >= 826 N + s, F_on >= 2150 N + s, B_gap and B_steel <= 1.5 T - s,
+   inward by its shift: F_off >= F_min + s, F_on >= F_on,min + s, B_gap and B_steel <= 1.5 T - s,
    J <= 12 A/mm^2 - s, D <= 80 mm - s, every design variable k sigma inside the envelope. The
    off-state cap (the 5 % window of section 4.2, a ride-comfort preference, no requirement)
-   follows the raised floor: cap = 1.05 x (826 N + s);
+   follows the raised floor: cap = 1.05 x (F_min + s);
 3. repeat from 1 at the new design until the shifts change by less than ``rtol`` (the spreads
    depend on the design), then check the final design by a fresh sample: the fraction of
    samples meeting each constraint.
@@ -37,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import optimization
+from mrdamper.solvers import optimization, valve
 from mrdamper.solvers._checks import count, in_range, non_negative, positive
 from mrdamper.solvers.calibration import default_calibration
 from mrdamper.solvers.fluid import CarlsonFluid
@@ -93,7 +93,7 @@ DEFAULT_TOLERANCES = Tolerances(
     coil_temperature_rise_k=(0.0, 60.0), copper_coefficient_per_k=0.00393,
 )
 #: Constraints the check leaves out: the off-state cap moves with the raised floor (step 2), so the
-#: original 867 N cap is not a limit of the robust design.
+#: original cap (5 % above the nominal floor) is not a limit of the robust design.
 UNCHECKED = ("off_state_force_cap_N",)
 DEFAULT_SIGMAS = 3.0  # k: P(margin >= 0) = 0.99865 for a normal margin
 DEFAULT_SAMPLES = 400
@@ -216,15 +216,18 @@ class RobustDesign:
 
 def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tolerances = DEFAULT_TOLERANCES,
                               samples: int = DEFAULT_SAMPLES, seed: int = DEFAULT_SEED, iterations: int = 4,
-                              rtol: float = 0.05, fluid: CarlsonFluid | None = None) -> RobustDesign:
+                              rtol: float = 0.05, fluid: CarlsonFluid | None = None,
+                              force_range_n: tuple[float, float] | None = None,
+                              velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> RobustDesign:
     """Rerun the saturation-aware optimizer with k-sigma margins (module docstring), starting at
     the deterministic optimum; the check draws ``4 x samples`` fresh samples (seed + 1).
     k = ``sigmas`` and ``rtol`` (the relative change of the shifts that ends the iteration) are
-    dimensionless; lengths in the result are in m."""
+    dimensionless; ``force_range_n`` (N, at ``velocity_m_per_s`` in m/s) are the force targets of
+    :func:`~mrdamper.solvers.optimization.saturation_aware_problem`; lengths in the result are in m."""
     positive("sigmas", sigmas)
-    problem = optimization.saturation_aware_problem()
+    problem = optimization.saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
     spread = sample_spread(tolerances, samples, seed, problem.max_current_a)
-    geometry = optimization.optimized_geometry()
+    geometry = optimization.optimized_geometry(force_range_n, velocity_m_per_s)
     shifts = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
     result = None
     for iteration in range(1, count("iterations", iterations) + 1):
@@ -243,22 +246,26 @@ def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tol
     return RobustDesign(geometry, result, sigmas, shifts, iteration, fraction, 4 * samples)
 
 
-@functools.lru_cache(maxsize=1)
-def robust_design() -> RobustDesign:
+@functools.lru_cache(maxsize=8)
+def robust_design(force_range_n: tuple[float, float] | None = None,
+                  velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> RobustDesign:
     """The design of the project's ``robust`` variant: :func:`chance_constrained_design` with its
-    defaults (3 sigma, the default tolerances; deterministic, cached)."""
-    return chance_constrained_design()
+    defaults (3 sigma, the default tolerances; deterministic, cached) for these force targets
+    (N, at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's)."""
+    return chance_constrained_design(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
 
 
 SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-aware optimum with 3-sigma "
           "margins under robustness/default.yaml's tolerances)")
 
 
-def generated_geometry(paths: Mapping[str, str]) -> dict[str, tuple[float, str, str]]:
+def generated_geometry(paths: Mapping[str, str], force_range_n: tuple[float, float] | None = None,
+                       velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> dict[str, tuple[float, str, str]]:
     """What a variant generator returns for the robust design: {paths[name]: (metres, "m", source)}
     for ``piston_radius``, ``core_radius``, ``pole_length``, ``gap``, ``cylinder_thickness`` and
-    ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each."""
-    values = robust_design().geometry.design_lengths()
+    ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each;
+    the force targets as for :func:`robust_design`."""
+    values = robust_design(force_range_n, velocity_m_per_s).geometry.design_lengths()
     missing = sorted(set(values) - set(paths))
     if missing:
         raise ParameterError(f"needs a value path for {', '.join(missing)}", element="paths")

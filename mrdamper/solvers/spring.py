@@ -124,3 +124,28 @@ def realised_damping_ratio(force_n: float, velocity_m_per_s: float, stiffness_n_
     non_negative("force_n", force_n)
     positive("velocity_m_per_s", velocity_m_per_s)
     return force_n / velocity_m_per_s / critical_damping(stiffness_n_per_m, mass_kg)
+
+
+def damping_force_for_ratio(ratio: float, velocity_m_per_s: float, stiffness_n_per_m: float,
+                            mass_kg: float) -> float:
+    """Force in N at the velocity (m/s) whose equivalent damping F/v gives the corner the damping
+    ratio: zeta 2 sqrt(k m) v, the inverse of :func:`realised_damping_ratio`.
+
+    This is the physically consistent reading of (4.6)-(4.7); the thesis sizes the force as
+    zeta x F_max instead (:func:`damping_force_range`: 826/2150 N for the section 4.3 corner,
+    against 959/2494 N here at 0.5 m/s).
+    """
+    non_negative("ratio", ratio)
+    positive("velocity_m_per_s", velocity_m_per_s)
+    return ratio * critical_damping(stiffness_n_per_m, mass_kg) * velocity_m_per_s
+
+
+def realised_force_range(velocity_m_per_s: float) -> tuple[float, float]:
+    """(off-state minimum, on-state minimum) force in N at the velocity (m/s) that give the
+    section 4.3 corner the damping ratios 0.25 and 0.65 as c / c_crit (see
+    :func:`damping_force_for_ratio`)."""
+    k = spring_rate(RIDE_FREQUENCY_HZ, SPRUNG_MASS_KG, MOTION_RATIO)  # (4.3)
+    low, high = DAMPING_RATIOS
+    return (damping_force_for_ratio(low, velocity_m_per_s, k, SPRUNG_MASS_KG),
+            damping_force_for_ratio(high, velocity_m_per_s, k, SPRUNG_MASS_KG))
+

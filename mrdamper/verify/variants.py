@@ -13,8 +13,10 @@ A variant document (one per source, as PyBaMM keeps one parameter set per paper)
 
 A value is a quantity string (converted to the value property's unit), a number (in that
 unit) or a text; the long form adds its ``source``. Generators are functions of the model
-package (``GENERATORS``: name -> callable returning ``{value path: (magnitude, unit,
-source)}``), for values that are computed, never typed in (the optimizer's design). A
+package (``GENERATORS``: name -> callable taking a reader of the model's values,
+``read(path, unit) -> magnitude``, and returning ``{value path: (magnitude, unit, source)}``),
+for values that are computed, never typed in (the optimizer's design, from the model's own
+targets: the reader sees the defaults and what earlier variants of the chain set). A
 project without ``variants/`` has one variant, ``base``: the model's own defaults.
 """
 
@@ -29,12 +31,14 @@ from pydantic import Field, ValidationError
 
 from mrdamper.errors import LoadError, MrdamperError, UnitError, raise_all
 from mrdamper.sysml.elements import Block, Element, Strict, ValueProperty
-from mrdamper.sysml.units import constant_value
+from mrdamper.sysml.units import constant_value, convert
 from mrdamper.verify.documents import load_document
 
 BASE_VARIANT = "base"
 
 Generated = Mapping[str, tuple[float | str, str, str]]  # path -> (magnitude or text, unit, source)
+ModelValue = Callable[[str, str], float]  # (value path, unit) -> the value's magnitude in that unit
+Generator = Callable[[ModelValue], Generated]
 
 
 class ValueSpec(Strict):
@@ -131,23 +135,49 @@ def resolve(variants: Mapping[str, Variant], name: str, *, where: Path) -> list[
     return chain[::-1]
 
 
-def apply(elements: list[Element], chain: list[Variant],
-          generators: Mapping[str, Callable[[], Generated]]) -> None:
-    """Set the value properties a variant chain names (in place); every problem is reported."""
+def _reader(index: Mapping[str, ValueProperty]) -> ModelValue:
+    """``read(path, unit)``: the numeric value at ``path`` as it stands, converted to ``unit``."""
+    def read(path: str, unit: str) -> float:
+        prop = index.get(path)
+        if prop is None or prop.is_text or prop.default is None:
+            hint = difflib.get_close_matches(path, list(index), n=1)
+            also = f" (did you mean {hint[0]!r}?)" if hint else ""
+            raise LoadError(f"reads {path!r}, which is no numeric value with a value{also}")
+        return convert(float(prop.default), prop.unit, unit)
+    return read
+
+
+def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str, Generator]) -> None:
+    """Set the value properties a variant chain names (in place); every problem is reported.
+
+    The stated values of the whole chain are set first, so a generator reads the values the
+    variant finally has (a variant that extends ``optimized`` and changes the corner mass gets a
+    damper designed for that mass); a generated value then gives way to a value stated by the
+    generator's own variant or one later in the chain.
+    """
     index = {f"{e.id}.{v.name}": v for e in elements if isinstance(e, Block) for v in e.values}
     problems: list[MrdamperError] = []
     for variant in chain:
+        for assignment in variant.values:
+            _assign(index, assignment, problems)
+    for position, variant in enumerate(chain):
+        stated_later = {a.path for later in chain[position:] for a in later.values}
         for name, file, line in variant.generate:
             if name not in generators:
                 hint = difflib.get_close_matches(name, list(generators), n=1)
                 also = f" (did you mean {hint[0]!r}?)" if hint else ""
                 problems.append(LoadError(f"unknown generator {name!r}{also}", file=file, line=line))
                 continue
-            for path, (raw, unit, source) in generators[name]().items():
-                _assign(index, Assignment(path, raw if unit == "" or isinstance(raw, str) else f"{raw!r} {unit}",
-                                          source, file, line), problems)
-        for assignment in variant.values:
-            _assign(index, assignment, problems)
+            try:
+                generated = generators[name](_reader(index))
+            except MrdamperError as err:
+                detail = err.message if err.element is None else f"{err.element}: {err.message}"
+                problems.append(LoadError(f"generator {name!r}: {detail}", file=file, line=line))
+                continue
+            for path, (raw, unit, source) in generated.items():
+                if path not in stated_later:
+                    _assign(index, Assignment(path, raw if unit == "" or isinstance(raw, str) else f"{raw!r} {unit}",
+                                              source, file, line), problems)
     raise_all(problems)
 
 
@@ -172,4 +202,4 @@ def _assign(index: Mapping[str, ValueProperty], a: Assignment, problems: list[Mr
         problems.append(LoadError(f"{a.path}: {message}", file=a.file, line=a.line))
 
 
-__all__ = ["BASE_VARIANT", "Variant", "apply", "default_variant", "load_variants", "resolve"]
+__all__ = ["BASE_VARIANT", "Generator", "ModelValue", "Variant", "apply", "default_variant", "load_variants", "resolve"]

@@ -42,11 +42,11 @@ def test_every_leaf_requirement_has_a_criterion_and_a_verifier_and_every_require
             assert req.criterion is not None and model.verified_by(req.id), req.id
 
 
-# What the optimized design does not achieve, measured: the off-state damping ratio c/c_crit
-# (0.226 < 0.25; the (4.6) reading F/F_max gives 0.262) and the realizable skyhook's comfort gain
-# over the uncontrolled MR suspension (< 5 % on every road); their failures reach the system
-# requirements they refine and the stakeholder need.
-SHORT_OF_TARGET = {"REQ-SYS-003", *(f"REQ-CMP-0{n}" for n in range(10, 16))}
+# What the optimized design does not achieve, measured: the realizable skyhook's comfort gain
+# over the uncontrolled MR suspension (< 5 % on every road); the failures reach the system
+# requirements they refine and the stakeholder need. (REQ-SYS-003, the off-state damping ratio
+# c / c_crit, is met since the optimizer reads (4.6)-(4.7) that way too.)
+SHORT_OF_TARGET = {f"REQ-CMP-0{n}" for n in range(10, 16)}
 
 
 def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized):
@@ -59,6 +59,7 @@ def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized
     damper = [rid for rid in status if rid.startswith(("REQ-DMP", "REQ-CMP-00"))]
     assert damper and not short & set(damper)  # the damper meets every force, flux and envelope target
     assert status["REQ-STK-002"] is Status.PASS and status["REQ-STK-001"] is Status.FAIL
+    assert status["REQ-SYS-003"] is Status.PASS  # the off-state damping ratio the design realises
 
 
 def test_the_thesis_variant_fails_where_its_core_saturates(thesis):
@@ -66,7 +67,8 @@ def test_the_thesis_variant_fails_where_its_core_saturates(thesis):
     assert status["REQ-DMP-002"] is Status.FAIL  # 2150 N is not reachable once the steel saturates
     assert status["REQ-CMP-003"] is Status.FAIL  # the core carries more than 1.5 T
     assert status["REQ-DMP-003"] is Status.FAIL  # about 1221 N cannot cover the simulated 1418 N demand
-    assert status["REQ-DMP-001"] is Status.PASS  # 829.1 N >= 826 N (Table 4.1)
+    # 829.1 N (Table 4.1) meets the thesis's 826 N but not 959 N, (4.6) read as c / c_crit
+    assert status["REQ-DMP-001"] is Status.FAIL
     assert status["REQ-SYS-010"] is Status.PASS  # the dynamics do not depend on the damper geometry
     assert status["REQ-STK-001"] is Status.FAIL  # the failure reaches the stakeholder need
 
@@ -99,7 +101,7 @@ def test_cli_exits_1_on_the_thesis_variant_and_names_the_failing_ids(tmp_path: P
 
 def test_raising_a_threshold_beyond_reach_fails_it_and_its_parents(builtin_copy: Path, tmp_path: Path, capsys):
     path = builtin_copy / "requirements" / "damper.yaml"
-    path.write_text(path.read_text().replace('"PAR-FORCE-OFF.force >= 826 N"', '"PAR-FORCE-OFF.force >= 5000 N"'))
+    path.write_text(path.read_text().replace('"PAR-FORCE-OFF.force >= 959 N"', '"PAR-FORCE-OFF.force >= 5000 N"'))
     code = main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path), "--json"])
     rows = {r["id"]: r for r in json.loads(capsys.readouterr().out)["requirements"]}
     assert code == 1

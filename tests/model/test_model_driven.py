@@ -94,3 +94,21 @@ def test_a_damper_model_value_reaches_the_simulation():
     changed = verify(None, "optimized", overrides={path: 2 * base.evaluation.values[path].value})
     value = "AN-OL-STEP-BW.peak_force"
     assert changed.evaluation.values[value].value != base.evaluation.values[value].value
+
+
+def test_the_optimized_design_takes_its_force_targets_from_the_model_values(builtin_copy, tmp_path, monkeypatch):
+    monkeypatch.setenv("MRDAMPER_CACHE_DIR", str(tmp_path / "cache"))
+    root = builtin_copy
+    (root / "variants" / "stiffer.yaml").write_text(
+        "variant: stiffer\n"
+        "doc: the optimized damper for a corner asking for more off-state damping\n"
+        "extends: optimized\n"
+        "values:\n"
+        "  QuarterCar.damping_ratio_min: {value: 0.28, source: a stiffer ride}\n")
+    base, stiffer = verify(root, "optimized"), verify(root, "stiffer")
+    ratio = "PAR-REALISED-DAMPING.ratio_off"
+    for run, target in ((base, 0.25), (stiffer, 0.28)):  # the optimizer meets each corner's own limit
+        assert target <= run.evaluation.values[ratio].value <= target * 1.05 + 1e-9
+    gap = "MRDamper.Geometry.Gap.thickness"
+    assert stiffer.evaluation.values[gap].value != base.evaluation.values[gap].value
+

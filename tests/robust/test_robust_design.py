@@ -59,7 +59,7 @@ def test_tightening_moves_every_limit_inward_by_its_shift() -> None:
                                           "outer_diameter_m": 0.4e-3, "gap_m_bound": 10e-6}
     tight = rd.tightened(problem, shifts)
     assert tight.min_off_state_force_n == problem.min_off_state_force_n + 100.0
-    assert tight.max_off_state_force_n == pytest.approx(1.05 * (826.0 + 100.0))
+    assert tight.max_off_state_force_n == pytest.approx(1.05 * (problem.min_off_state_force_n + 100.0))
     assert tight.min_on_state_force_n == problem.min_on_state_force_n + 50.0
     assert tight.max_outer_diameter_m == pytest.approx(79.6e-3)
     low, high = problem.bounds["gap_m"]

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import design_report, magnetic, pattern_search, valve
+from mrdamper.solvers import design_report, magnetic, pattern_search, spring, valve
 from mrdamper.solvers import optimization as opt
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, DESIGN_VARIABLES, DamperGeometry
@@ -89,8 +89,9 @@ def test_saturation_aware_optimum_meets_every_requirement_with_the_nonlinear_cir
     # recompute the requirements independently of evaluate()
     off = valve.damper_force(geo, 0.0, 0.5, fluid=calibrated_fluid())
     on = valve.damper_force(geo, 2.0, 0.5, magnetic_model="nonlinear", fluid=calibrated_fluid())
-    assert off.total_n >= 826.0
-    assert on.total_n >= 2150.0
+    low, high = spring.realised_force_range(0.5)  # (4.6)-(4.7) as c / c_crit: 959 / 2494 N
+    assert low <= off.total_n <= low * 1.05 * (1 + 1e-9)
+    assert on.total_n >= high
     assert 0.0 < on.gap_flux_density_t <= opt.MAX_GAP_FLUX_DENSITY_T
     densities = [abs(on.magnetic.link_flux_density_t[i]) for i in magnetic.STEEL_LINKS]
     assert max(densities) <= 1.5

@@ -19,6 +19,17 @@ def test_the_section_4_3_inputs_give_the_printed_3306_n_and_the_826_to_2150_n_ra
     assert sizing["velocity_m_per_s"] == pytest.approx(0.07 * 2 * math.pi * 1.2)  # 0.528 m/s
 
 
+def test_the_damping_force_for_a_ratio_inverts_the_realised_ratio_and_reads_4_6_as_c_over_c_crit():
+    k = spring.spring_rate(1.2, 508.8, 1.0)
+    force = spring.damping_force_for_ratio(0.25, 0.5, k, 508.8)
+    assert spring.realised_damping_ratio(force, 0.5, k, 508.8) == pytest.approx(0.25, rel=1e-12)
+    assert force == pytest.approx(0.25 * 2 * math.sqrt(k * 508.8) * 0.5, rel=1e-12)  # 959 N
+    low, high = spring.realised_force_range(0.5)
+    assert (low, high) == pytest.approx((959.07, 2493.57), abs=0.01)
+    # the thesis's zeta x F_max (826 N) gives the same corner only 0.215
+    assert spring.realised_damping_ratio(826.0, 0.5, k, 508.8) == pytest.approx(0.2153, abs=1e-4)
+
+
 def test_ride_frequency_inverts_the_spring_rate():
     k = spring.spring_rate(1.2, 508.8, 0.8)
     assert spring.ride_frequency(k, 508.8, 0.8) == pytest.approx(1.2, rel=1e-12)
