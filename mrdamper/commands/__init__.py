@@ -14,6 +14,7 @@ import argparse
 import importlib
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 
 
 @dataclass(frozen=True)
@@ -30,6 +31,14 @@ class Command:
     run: Callable[[argparse.Namespace], int]
     description: str = ""
     exit_codes: str = "  0  success\n  2  bad input (unknown name, impossible parameter, malformed file) or internal error\n"
+
+
+def add_project_arguments(parser: argparse.ArgumentParser) -> None:
+    """``--project`` and ``--variant``, as every command that loads a project takes them."""
+    parser.add_argument("--project", type=Path, default=None,
+                        help="project folder with model/, requirements/, analyses/ (default: the built-in MR damper)")
+    parser.add_argument("--variant", default=None,
+                        help="design variant of the model (built-in: optimized, the default; robust; thesis)")
 
 
 @dataclass(frozen=True)

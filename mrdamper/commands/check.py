@@ -4,15 +4,12 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
-from mrdamper.commands import Command
+from mrdamper.commands import Command, add_project_arguments
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--project", type=Path, default=None,
-                        help="project folder with model/, requirements/, analyses/ (default: the built-in MR damper)")
-    parser.add_argument("--variant", default=None, help="design variant of the model")
+    add_project_arguments(parser)
     parser.add_argument("--strict", action="store_true",
                         help="coverage findings (vacuous or unverified requirements, idle blocks) fail the check")
     parser.add_argument("--json", action="store_true", help="print the findings as JSON")

@@ -12,7 +12,7 @@ import json
 import sys
 from pathlib import Path
 
-from mrdamper.commands import Command
+from mrdamper.commands import Command, add_project_arguments
 from mrdamper.errors import ParameterError
 from mrdamper.export import formats
 from mrdamper.export.views import Results
@@ -28,9 +28,7 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("-o", "--output", type=Path, default=None,
                         help="output file, or folder with --view all; '-' prints a text format "
                         "(default: build/diagrams/<view>.<ext>, or build/diagrams)")
-    parser.add_argument("--project", type=Path, default=None,
-                        help="project folder with model/, requirements/, analyses/ (default: the built-in MR damper)")
-    parser.add_argument("--variant", default=None, help="design variant of the model")
+    add_project_arguments(parser)
     parser.add_argument("--json", action="store_true", help="print the written files as JSON")
 
 

@@ -4,16 +4,14 @@ from __future__ import annotations
 
 import argparse
 import json
-from pathlib import Path
 
-from mrdamper.commands import Command
+from mrdamper.commands import Command, add_project_arguments
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("element", help="an element id (MRDamper.Geometry.Gap.thickness) or a part path "
                         "from the root block (damper.geometry.gap)")
-    parser.add_argument("--project", type=Path, default=None, help="project folder (default: the built-in one)")
-    parser.add_argument("--variant", default=None, help="design variant")
+    add_project_arguments(parser)
     parser.add_argument("--json", action="store_true", help="print the result as JSON")
 
 

@@ -7,13 +7,11 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from mrdamper.commands import Command
+from mrdamper.commands import Command, add_project_arguments
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--project", type=Path, default=None,
-                        help="project folder (default: the built-in MR damper)")
-    parser.add_argument("--variant", default=None, help="design variant (built-in: optimized, thesis, ...)")
+    add_project_arguments(parser)
     parser.add_argument("--study", type=Path, default=None,
                         help="robustness study YAML (default: <project>/robustness/default.yaml)")
     parser.add_argument("--samples", type=int, default=None, help="model evaluations (default: the study's plan)")

@@ -6,7 +6,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from mrdamper.commands import Command
+from mrdamper.commands import Command, add_project_arguments
 from mrdamper.errors import UsageError
 from mrdamper.export import terminal, traceability
 from mrdamper.export.report_set import update_baseline, write_all
@@ -16,9 +16,7 @@ from mrdamper.verify.run import verify
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--project", type=Path, default=None,
-                        help="project folder with model/, requirements/, analyses/ (default: the built-in MR damper)")
-    parser.add_argument("--variant", default=None, help="design variant of the model (built-in: optimized, thesis)")
+    add_project_arguments(parser)
     parser.add_argument("--out", type=Path, default=Path("build/verify"),
                         help="folder for the reports (default: build/verify)")
     parser.add_argument("--json", action="store_true", help="print the traceability matrix as JSON on stdout")
