@@ -13,7 +13,6 @@ change on refinement is below 0.03 % for both designs, benchmarks/design.py).
 from __future__ import annotations
 
 from mrdamper.solvers import valve
-from mrdamper.solvers.fem import solve_axisymmetric
 from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.sysml.elements import ConstraintBlock
 
@@ -36,6 +35,7 @@ def _deviation_pct(fast: float, field: float) -> float:
 
 def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,
                  **geometry_values: float) -> dict[str, float]:
+    from mrdamper.solvers.fem import solve_axisymmetric  # noqa: PLC0415 - scikit-fem only when run
     geometry = geometry_of(**geometry_values, rod_radius=rod_radius)
     fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
     network = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear")

@@ -12,6 +12,7 @@ time stamp in it), so the same inputs give the same bytes.
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
 import numbers
 import struct
@@ -32,6 +33,7 @@ from PIL import Image, ImageDraw, ImageFont
 
 from mrdamper.atomic import write_bytes
 from mrdamper.errors import ParameterError
+from mrdamper.export.render import kept_folder
 
 DPI = 90
 WIDTH_PX = 720  # 8 in
@@ -231,10 +233,40 @@ def render_png(title: str, series: Mapping[str, np.ndarray],
     return _png(canvas.image())
 
 
+@functools.cache
+def _renderer_stamp() -> str:
+    """What the drawing depends on besides its inputs: this module and the library versions."""
+    import PIL  # noqa: PLC0415
+
+    return f"{hashlib.sha256(Path(__file__).read_bytes()).hexdigest()}\0{matplotlib.__version__}\0{PIL.__version__}"
+
+
+def _kept_plot(title: str, series: Mapping[str, np.ndarray], lines: list[Threshold | tuple[str, float, str]]
+               ) -> Path | None:
+    """Where a plot of these inputs is kept inside :func:`mrdamper.export.render.kept_in`, else None."""
+    folder = kept_folder()
+    if folder is None:
+        return None
+    digest = hashlib.sha256(f"{_renderer_stamp()}\0{title}\0{[tuple(line) for line in lines]!r}".encode())
+    for name, values in series.items():
+        data = np.ascontiguousarray(values, dtype=float)
+        digest.update(f"\0{name}\0{data.shape}\0".encode())
+        digest.update(data.tobytes())
+    return folder / f"{digest.hexdigest()}.png"
+
+
 def plot_series(title: str, series: Mapping[str, np.ndarray], target: Path,
                 thresholds: Iterable[Threshold | tuple[str, float, str]] = ()) -> Path:
     """Write a PNG (atomically: temp file + rename) with one panel per series against
     ``series['t']`` (s). Each threshold (series name, value in that series' units, label) is a
     dashed horizontal line in its series' panel; ParameterError if it names no plotted series.
-    Same inputs, same bytes."""
-    return write_bytes(target, render_png(title, series, thresholds))
+    Same inputs, same bytes; inside :func:`mrdamper.export.render.kept_in` a plot drawn before
+    from the same inputs (and the same code) is read back instead of drawn."""
+    lines = list(thresholds)
+    kept = _kept_plot(title, series, lines)
+    if kept is not None and kept.is_file():
+        return write_bytes(target, kept.read_bytes())
+    data = render_png(title, series, lines)
+    if kept is not None:
+        write_bytes(kept, data)
+    return write_bytes(target, data)

@@ -92,6 +92,11 @@ def kept_in(folder: Path | None) -> Iterator[None]:
         _KEPT_IN.pop()
 
 
+def kept_folder() -> Path | None:
+    """The folder :func:`kept_in` keeps renders in now, None outside it (or when it keeps none)."""
+    return _KEPT_IN[-1] if _KEPT_IN else None
+
+
 def _kept_path(chosen: Renderer, fmt: str, dot_text: str) -> Path | None:
     folder = _KEPT_IN[-1] if _KEPT_IN else None
     if folder is None or chosen.program is None:

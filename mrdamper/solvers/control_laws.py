@@ -10,7 +10,6 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
-import control
 import numpy as np
 
 from mrdamper.errors import ParameterError
@@ -79,6 +78,7 @@ def lqr_gain(
     x~ = [z_s - r, zdot_s, z_u - r, zdot_u] (deviation from the equilibrium on a level road).
     Weights in 1/(m/s^2)^2, 1/m^2, 1/m^2, 1/N^2.
     """
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     plant = reduced(linearize_bouc_wen(car, damper))
     a, b = plant.a, plant.b_force[:, None]
     c_acc, d_acc = a[1:2], b[1:2]

@@ -27,13 +27,16 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
 
 from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers._checks import positive
 from mrdamper.solvers.car import THESIS_CAR, QuarterCarParams
+
+if TYPE_CHECKING:
+    import control
 
 LINEAR_STATES = ("z_s", "zdot_s", "z_u", "zdot_u", "y")
 
@@ -104,6 +107,7 @@ class LinearPlant:
         change x~ = x - e_road r, so the model has the single input r (m):
         x~' = A x~ + (A e_road + b_road) r,  y = C x~ + C e_road r.
         """
+        import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
         c = self.output_row(output)
         if output == "sprung_accel":
             # zdot_s' = a[1] x + b_force[1] F + b_road[1] r (b_road[1] = 0 in this model)
@@ -225,6 +229,7 @@ class ArxModel:
 
     def transfer_function(self) -> control.TransferFunction:
         """The discrete transfer function B(z)/A(z) (sample time ``dt_s``)."""
+        import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
         na, nb, nk = len(self.a), len(self.b), self.delay
         den = np.concatenate([[1.0], self.a])
         num = np.zeros(max(na + 1, nk + nb))
@@ -309,6 +314,7 @@ def linear_step_force(
     :meth:`LinearPlant.state_space` absorbs exactly. ``rise_time_s`` > 0 makes the step a
     linear ramp of that rise time (the same change of coordinates holds for any r(t)).
     """
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     if rise_time_s < 0.0 or not np.isfinite(rise_time_s):
         raise ParameterError(f"must be a non-negative number, got {rise_time_s!r}", element="rise_time_s")
     positive("step_m", step_m)

@@ -22,6 +22,7 @@ delta / sqrt(4 pi^2 + delta^2); **decay rate** (the thesis's "damping factor" re
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -155,7 +156,13 @@ def wk_filter(fs_hz: float) -> np.ndarray:
     """ISO 2631-1:1997 Wk weighting (vertical, seated: band limits 0.4 / 100 Hz,
     a-v transition f3 = f4 = 12.5 Hz Q4 0.63, upward step f5 2.37 Hz Q5 0.91,
     f6 3.35 Hz Q6 0.91), each section discretised by the bilinear transform.
-    Returns second-order sections for sampling rate ``fs_hz`` (must exceed 222 Hz)."""
+    Returns second-order sections for sampling rate ``fs_hz`` (must exceed 222 Hz), a new
+    array each call (the design is kept per rate: every simulation of a study shares one)."""
+    return _wk_sections(float(fs_hz)).copy()
+
+
+@functools.lru_cache(maxsize=16)
+def _wk_sections(fs_hz: float) -> np.ndarray:
     if not math.isfinite(fs_hz) or fs_hz <= 222.0:
         raise ParameterError("sampling rate must exceed 222 Hz for the Wk weighting", element="fs_hz")
     w = lambda f: 2.0 * math.pi * f  # noqa: E731

@@ -34,8 +34,8 @@ import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numba
 import numpy as np
 import scipy.linalg
@@ -50,6 +50,9 @@ from mrdamper.solvers.linearize import (
     linearize_bouc_wen,
     reduced,
 )
+
+if TYPE_CHECKING:
+    import control
 
 DESIGN_STEP_M = 0.075  # the thesis's 75 mm bump (section 3.1)
 DESIGN_FORCE_LIMIT_N = 2184.0  # chapter 4, optimised damper at 2 A (2183.6 N)
@@ -130,12 +133,14 @@ def thesis_closed_loop_poles(gains: PidGains) -> np.ndarray:
 
 
 def _thesis_minimal_tf() -> control.TransferFunction:
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     summary = thesis_plant.thesis_transfer_function()
     return control.tf(summary.minimal_num, summary.minimal_den)
 
 
 def ziegler_nichols_thesis() -> ZieglerNichols:
     """ZN ultimate-gain rule on 1 + K G(s), G the minimal (5.11) (origin pole cancelled)."""
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     gm, _pm, _sm, w_phase = control.stability_margins(_thesis_minimal_tf())[:4]
     if not math.isfinite(gm) or not math.isfinite(w_phase) or w_phase <= 0.0:
         raise SolverError("the thesis loop has no ultimate gain", element="ziegler_nichols")
@@ -231,6 +236,7 @@ def closed_loop_poles(plant: LinearPlant, gains: PidGains) -> np.ndarray:
 
 def force_loop_transfer(plant: LinearPlant, gains: PidGains) -> control.TransferFunction:
     """L(s) = C(s) P(s): PID (5.12) times P(s) = z_s / U_c, broken at the actuator."""
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     p = control.ss2tf(control.ss(plant.a, plant.b_force[:, None], plant.output_row("sprung_displacement")[None, :], 0.0))
     c = control.tf([gains.kd, gains.kp, gains.ki], [1.0, 0.0])  # (5.12)
     return control.minreal(c * p, verbose=False)
@@ -277,6 +283,7 @@ def _cached_default_design(step_m: float, force_limit_n: float, settling_limit_s
 
 
 def _design(plant: LinearPlant, step_m: float, force_limit_n: float, settling_limit_s: float) -> PidDesign:
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     zn = ziegler_nichols_thesis()
     kp0 = zn.gains.kp * THESIS_CAR.spring_stiffness_n_per_m
     start = PidGains(kp0, kp0 / (zn.ultimate_period_s / 2.0), kp0 * zn.ultimate_period_s / 8.0)

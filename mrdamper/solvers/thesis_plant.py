@@ -29,9 +29,12 @@ Reading of the matrices (checked by hand; the printed text does not name the sta
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
-import control
 import numpy as np
+
+if TYPE_CHECKING:
+    import control
 
 STATE_NAMES = ("z_s", "zdot_s", "zdot_u", "z_u", "y")
 
@@ -74,6 +77,7 @@ class PlantSummary:
 
 def thesis_state_space() -> control.StateSpace:
     """The identified plant (5.2)-(5.5): road displacement (m) -> suspension travel (m)."""
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     return control.ss(THESIS_A, THESIS_B, THESIS_C, THESIS_D)
 
 
@@ -87,6 +91,7 @@ def _trim(coefficients: np.ndarray, scale: float) -> np.ndarray:
 
 def thesis_transfer_function() -> PlantSummary:
     """ss2tf of (5.2)-(5.5), thesis (5.8)-(5.11), with poles, zeros and the origin pole."""
+    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     tf = control.ss2tf(thesis_state_space())  # (5.8)
     num = np.asarray(tf.num[0][0], dtype=float)
     den = np.asarray(tf.den[0][0], dtype=float)

@@ -41,6 +41,8 @@ class SystemModel:
         self.graph = nx.MultiDiGraph(name=name)
         self._flow: nx.DiGraph | None = None  # the dataflow, rebuilt after a change
         self._views: dict[RelationKind, nx.DiGraph] = {}  # one relation as a graph, rebuilt after a change
+        self._ids: dict[str, list[str]] = {}  # node ids by kind, sorted, rebuilt after a change
+        self._edges: dict[RelationKind, list[tuple[str, str, dict]]] = {}  # edges by kind, sorted, likewise
 
     # -- construction ---------------------------------------------------------------
     def add_node(self, node_id: str, kind: str, element: Element | Feature, owner: str | None = None) -> None:
@@ -48,7 +50,7 @@ class SystemModel:
         if node_id in self.graph:
             raise DuplicateIdError("duplicate id", element=node_id)
         self.graph.add_node(node_id, kind=kind, element=element, owner=owner)
-        self._flow, self._views = None, {}
+        self._changed()
         if owner is not None:
             self.relate(owner, node_id, RelationKind.OWNS)
 
@@ -58,7 +60,11 @@ class SystemModel:
             if end not in self.graph:
                 raise DanglingReferenceError(f"{kind.value} relation to unknown element {end!r}", element=source)
         self.graph.add_edge(source, target, key=f"{kind.value}:{attrs.get('name', '')}", kind=kind.value, **attrs)
-        self._flow, self._views = None, {}
+        self._changed()
+
+    def _changed(self) -> None:
+        """Forget every view derived from the graph (called on each change)."""
+        self._flow, self._views, self._ids, self._edges = None, {}, {}, {}
 
     # -- lookup ---------------------------------------------------------------------
     def __contains__(self, node_id: object) -> bool:
@@ -79,8 +85,10 @@ class SystemModel:
         return self.graph.nodes[node_id].get("owner")
 
     def ids(self, kind: str) -> list[str]:
-        """All node ids of one kind, sorted."""
-        return sorted(n for n, k in self.graph.nodes(data="kind") if k == kind)
+        """All node ids of one kind, sorted (a new list; the sorted ids are kept until a change)."""
+        if kind not in self._ids:
+            self._ids[kind] = sorted(n for n, k in self.graph.nodes(data="kind") if k == kind)
+        return list(self._ids[kind])
 
     def elements(self, cls: type) -> Iterator:
         """The elements that are instances of ``cls``, in id order."""
@@ -90,9 +98,12 @@ class SystemModel:
                 yield element
 
     def edges(self, kind: RelationKind) -> list[tuple[str, str, dict]]:
-        """All edges of one kind as (source, target, attrs), sorted."""
-        found = [(u, v, d) for u, v, d in self.graph.edges(data=True) if d["kind"] == kind.value]
-        return sorted(found, key=lambda e: (e[0], e[1], sorted((k, str(x)) for k, x in e[2].items())))
+        """All edges of one kind as (source, target, attrs), sorted (a new list, kept until a change;
+        callers must not modify the attrs)."""
+        if kind not in self._edges:
+            found = [(u, v, d) for u, v, d in self.graph.edges(data=True) if d["kind"] == kind.value]
+            self._edges[kind] = sorted(found, key=lambda e: (e[0], e[1], sorted((k, str(x)) for k, x in e[2].items())))
+        return list(self._edges[kind])
 
     def _neighbours(self, node_id: str, kind: RelationKind, incoming: bool) -> list[str]:
         view = self.graph.in_edges(node_id, data="kind") if incoming else self.graph.out_edges(node_id, data="kind")

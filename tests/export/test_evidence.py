@@ -49,6 +49,25 @@ def test_the_same_inputs_give_the_same_bytes_whatever_was_drawn_before(tmp_path:
     assert b"Software" not in first and b"tIME" not in first
 
 
+def test_a_kept_plot_is_read_back_for_the_same_inputs_and_drawn_anew_for_others(tmp_path: Path, monkeypatch) -> None:
+    from mrdamper.export import render
+
+    thresholds = [("damper_force_N", 2150.0, "REQ-DMP-002: <= 2150 N")]
+    drawn = evidence.plot_series("AN-X", _series(), tmp_path / "plain.png", thresholds).read_bytes()
+    with render.kept_in(tmp_path / "kept"):
+        first = evidence.plot_series("AN-X", _series(), tmp_path / "a.png", thresholds).read_bytes()
+        assert len(list((tmp_path / "kept").iterdir())) == 1
+        calls = []
+        real = evidence.render_png
+        monkeypatch.setattr(evidence, "render_png", lambda *a, **k: calls.append(a) or real(*a, **k))
+        again = evidence.plot_series("AN-X", _series(), tmp_path / "b.png", thresholds).read_bytes()
+        assert calls == [] and again == first == drawn  # read back, byte for byte what drawing gives
+        other = evidence.plot_series("AN-X", _series(2.0), tmp_path / "c.png", thresholds).read_bytes()
+        relabelled = evidence.plot_series("AN-X", _series(), tmp_path / "d.png", [("damper_force_N", 2150.0, "x")])
+        assert len(calls) == 2 and other != first and relabelled.read_bytes() != first
+    assert len(list((tmp_path / "kept").iterdir())) == 3
+
+
 def test_a_failed_rename_leaves_the_previous_plot_and_no_temporary_file(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
