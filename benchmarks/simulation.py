@@ -2,7 +2,10 @@
 
 Prints: seconds per 10 s Bouc-Wen step simulation for the compiled fixed-step RK4 (1 ms)
 and for scipy solve_ivp (LSODA, rtol 1e-6), their ratio and the maximum zs deviation;
-batch throughput in simulated seconds per wall second for 1, 100 and 10,000 variants;
+batch throughput in simulated seconds per wall second for 1, 100, 1,000 and 10,000
+variants (with the numba threads and threading layer they ran on), and beside each the
+same per second of CPU time the process used (summed over its threads: what one core gives,
+little changed by other load on the machine);
 the batch's deviation from a tight reference; the closed loop: time per 10 s run of every
 controller compiled in the kernel and called from Python per step, and the batch
 throughput of skyhook and PID beside the open loop's; peak resident memory.
@@ -10,6 +13,7 @@ throughput of skyhook and PID beside the open loop's; peak resident memory.
 
 from __future__ import annotations
 
+import os
 import resource
 import time
 
@@ -18,6 +22,8 @@ from mrdamper import cli
 cli.limit_blas_threads()  # as the command line does, before numpy loads
 
 import numpy as np  # noqa: E402
+
+import numba  # noqa: E402
 
 from mrdamper.solvers import dampers, roads  # noqa: E402
 from mrdamper.solvers.quarter_car import (  # noqa: E402
@@ -38,6 +44,16 @@ def _best(fn, repeat: int = 3) -> float:  # noqa: ANN001
     return min(times)
 
 
+def _best_with_cpu(fn, repeat: int) -> tuple[float, float]:  # noqa: ANN001
+    """(wall s, process CPU s) of the fastest of ``repeat`` runs by wall time."""
+    runs = []
+    for _ in range(repeat):
+        start, cpu = time.perf_counter(), time.process_time()
+        fn()
+        runs.append((time.perf_counter() - start, time.process_time() - cpu))
+    return min(runs)
+
+
 def main() -> None:
     car, damper, road = QuarterCarParams(), dampers.BOUC_WEN_THESIS, roads.StepRoad()
     simulate(car, damper, road, duration_s=1.0)  # compile (cached after the first run)
@@ -53,12 +69,17 @@ def main() -> None:
     print(f"  max |zs| deviation fast-LSODA  {np.max(np.abs(fast.zs - lsoda.zs)):9.2e} m")
     print(f"  max |zs| deviation fast-tight  {np.max(np.abs(fast.zs - tight.zs)):9.2e} m (DOP853 rtol 1e-10)")
     print("batch throughput (10 s Bouc-Wen step, 1 ms, zs recorded every 10 ms, sprung mass varied)")
-    for n in (1, 100, 10_000):
+    for n in (1, 100, 1_000, 10_000):
         cars = [QuarterCarParams(sprung_mass_kg=2000.0 + 1000.0 * i / max(1, n - 1)) for i in range(n)]
         batch_kwargs = dict(duration_s=10.0, dt_s=1e-3, record=("zs",), record_every=10)
         simulate_batch(cars[:2] if n > 1 else cars, damper, road, **batch_kwargs)
-        wall = _best(lambda cars=cars: simulate_batch(cars, damper, road, **batch_kwargs), 2 if n > 1000 else 3)
-        print(f"  {n:6d} variants  {wall:8.3f} s wall  {n * 10.0 / wall:12.0f} simulated s / wall s")
+        if n == 1:
+            print(f"  numba: {numba.get_num_threads()} threads, threading layer {numba.threading_layer()}, "
+                  f"{os.cpu_count()} CPUs")
+        wall, cpu = _best_with_cpu(lambda cars=cars: simulate_batch(cars, damper, road, **batch_kwargs),
+                                   2 if n > 1000 else 3)
+        print(f"  {n:6d} variants  {wall:8.3f} s wall  {n * 10.0 / wall:12.0f} simulated s / wall s"
+              f"  ({n * 10.0 / cpu:6.0f} per CPU s)")
         if n == 10_000:
             batch = simulate_batch(cars, damper, road, **batch_kwargs)
             worst = 0.0

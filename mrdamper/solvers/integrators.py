@@ -8,8 +8,9 @@ in m, vs, vu in m/s and d0..d2 the damper's internal states (see
 Each damper law is written once: :func:`damper_rates` (force and internal rates) and
 :func:`command_polynomial` (the force as a function of the command, for the inverse model
 of a semi-active controller) are both built from the same parts (:func:`bouc_wen_parts`,
-:func:`spencer_parts`, :func:`hysteresis_rate`). The quarter car (:func:`derivative`) and
-the prescribed-motion piston (:func:`piston_rk4`) call them.
+:func:`spencer_parts`, :func:`hysteresis_rate`). The quarter car (:func:`car_rates`, which
+:func:`derivative`, :func:`rk4_step` and the loop :func:`run` share) and the
+prescribed-motion piston (:func:`piston_rk4`) call them.
 
 One fixed-step RK4 loop (:func:`run`, batched by :func:`batch` with ``prange``) serves the
 open loop (controller ``none``) and every registered controller: the controller and the MR
@@ -28,12 +29,19 @@ from ``ref``, the road at the grid points k dt (right-continuous at a jump), as 
 controllers read ``road.elevation(k dt)``.
 
 Everything here is numba-compiled (``cache=True``: the first call in a fresh checkout
-compiles and stores the result in ``__pycache__``). The damper laws' parts are inlined into
-their callers (``inline="always"``), which only works inside one module: that is why the
-controllers live here and not in a module of their own (a step of the batch took 200 ns
-with the laws imported from another module, 55 ns with them here). Only those: inlining the
-RK4 stages and the controllers too made the first compilation take 35 s of CPU instead of
-5 s for no faster step (and the same bits).
+compiles and stores the result in ``__pycache__``). What runs inside the loop is inlined at
+numba's level (``inline="always"``: the damper laws and their parts, the quarter car
+:func:`car_rates`, the RK4 stages :func:`rk4_stages`): LLVM cannot inline a function that
+numba loaded from its cache, so a plain call stays a call (the damper laws called that way
+made the piston's step 1.7 times slower). That inlining only works inside one module, which
+is why the controllers live here and not in a module of their own; they are called once
+per step, not inlined (inlining them too made the first compilation take 35 s of CPU for
+no faster step). :func:`run` keeps the state in scalars: a Bouc-Wen step at 1 ms takes about
+50 ns of one core, where the former loop (state arrays, a compiled call per RK4 stage with the
+damper kind decided in each, a controller call every step even in the open loop) took about
+180 ns, for the same bits. One compilation serves every damper kind: compiling :func:`run`
+once per kind (the kind as a constant, its law alone in the loop) was measured no faster,
+and each kind then cost its own five seconds of compilation on first use.
 """
 
 from __future__ import annotations
@@ -113,7 +121,7 @@ def damper_rates(kind, dp, xr, xd, v, s0, s1, s2):  # noqa: ANN001, ANN201, PLR0
     return f, ydot, dz, -dp[13] * (s2 - v)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR0913
     """The damper force as a function of its command at the present state:
     F(u) = (n0 + n1 u + n2 u^2) / (d0 + d1 u), returned as (n0, n1, n2, d0, d1).
@@ -135,6 +143,28 @@ def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR09
     return f, 0.0, 0.0, 1.0, 0.0
 
 
+@numba.njit(cache=True, inline="always")
+def car_rates(car, kind, dp, zs, vs, zu, vu, s0, s1, s2, r, rdot, uc, v):  # noqa: ANN001, ANN201, PLR0913
+    """The quarter car (2.5)-(2.8) at a state given as scalars: zs, zu (m), vs, vu (m/s), the
+    damper's internal states s0..s2, road r (m) and rdot (m/s), actuator force ``uc`` (N),
+    damper command ``v`` (V). Returns (sprung acceleration m/s^2, unsprung acceleration
+    m/s^2, damper force N, ds0/dt, ds1/dt, ds2/dt). The one place the equations are written:
+    :func:`derivative`, :func:`rk4_step` and the compiled loop :func:`run` all inline it."""
+    ms = car[0]
+    mu = car[1]
+    ks = car[2]
+    kt = car[3]
+    cs = car[4]
+    ct = car[5]
+    xr = zs - zu
+    xd = vs - vu
+    f, ds0, ds1, ds2 = damper_rates(kind, dp, xr, xd, v, s0, s1, s2)
+    spring = ks * xr + cs * xd
+    acc_s = (uc - spring - f) / ms  # (2.6) corrected: Uc inside the division by ms
+    acc_u = (-uc + spring + f + kt * (r - zu) + ct * (rdot - vu)) / mu  # (2.8)
+    return acc_s, acc_u, f, ds0, ds1, ds2
+
+
 @numba.njit(cache=True)
 def derivative(x, r, rdot, uc, v, car, kind, dp, out):  # noqa: ANN001, ANN201, PLR0913
     """Write dx/dt into ``out`` and return (sprung acceleration m/s^2, damper force N).
@@ -142,47 +172,56 @@ def derivative(x, r, rdot, uc, v, car, kind, dp, out):  # noqa: ANN001, ANN201, 
     ``uc`` is the actuator force (N, + pushes the sprung mass up and the unsprung mass
     down), ``v`` the damper command (V), ``kind``/``dp`` the damper model and its vector.
     """
-    ms = car[0]
-    mu = car[1]
-    ks = car[2]
-    kt = car[3]
-    cs = car[4]
-    ct = car[5]
-    zs = x[0]
-    vs = x[1]
-    zu = x[2]
-    vu = x[3]
-    xr = zs - zu
-    xd = vs - vu
-    f, out[4], out[5], out[6] = damper_rates(kind, dp, xr, xd, v, x[4], x[5], x[6])
-    spring = ks * xr + cs * xd
-    acc_s = (uc - spring - f) / ms  # (2.6) corrected: Uc inside the division by ms
-    acc_u = (-uc + spring + f + kt * (r - zu) + ct * (rdot - vu)) / mu  # (2.8)
-    out[0] = vs
+    acc_s, acc_u, f, out[4], out[5], out[6] = car_rates(car, kind, dp, x[0], x[1], x[2], x[3], x[4], x[5], x[6], r,
+                                                        rdot, uc, v)
+    out[0] = x[1]
     out[1] = acc_s
-    out[2] = vu
+    out[2] = x[3]
     out[3] = acc_u
     return acc_s, f
 
 
-@numba.njit(cache=True)
-def rk4_step(x, r3, rd3, uc, v, car, kind, dp, dt, k1, k2, k3, k4, tmp):  # noqa: ANN001, ANN201, PLR0913
-    """One classical RK4 step in place; r3/rd3 = road at (start, middle, end-of-step left limit)."""
-    derivative(x, r3[0], rd3[0], uc, v, car, kind, dp, k1)
-    for i in range(STATE_SIZE):
-        tmp[i] = x[i] + 0.5 * dt * k1[i]
-    derivative(tmp, r3[1], rd3[1], uc, v, car, kind, dp, k2)
-    for i in range(STATE_SIZE):
-        tmp[i] = x[i] + 0.5 * dt * k2[i]
-    derivative(tmp, r3[1], rd3[1], uc, v, car, kind, dp, k3)
-    for i in range(STATE_SIZE):
-        tmp[i] = x[i] + dt * k3[i]
-    derivative(tmp, r3[2], rd3[2], uc, v, car, kind, dp, k4)
-    for i in range(STATE_SIZE):
-        x[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+@numba.njit(cache=True, inline="always")
+def rk4_stages(car, kind, dp, dt, rm, rdm, re, rde, uc, v, zs, vs, zu, vu, s0, s1, s2, a1, b1, c1, e1, g1):  # noqa: ANN001, ANN201, PLR0913
+    """One classical RK4 step (dt in s) of the state (zs, vs, zu, vu, s0, s1, s2) (m, m/s,
+    internal states) from its first stage k1 = (vs, a1, vu, b1, c1, e1, g1) (:func:`car_rates`
+    at the step's start, which :func:`run` also records), with the road rm (m), rdm (m/s) at
+    the step's middle and re, rde at its end (left limit): the state after the step.
+
+    Stages 2-4 are one loop, so the equations are inlined (and compiled) once here, not three
+    times, for the same speed. Each stage is x + c k (c = dt/2, dt/2, dt) and adds to the sum
+    k1 + 2 k2 + 2 k3 + k4 in that order: the operations and order of the former array form
+    ``x + dt / 6 (k1 + 2 k2 + 2 k3 + k4)``, so the results are the same bits."""
+    h = 0.5 * dt
+    q0, q1, q2, q3, q4, q5, q6 = vs, a1, vu, b1, c1, e1, g1  # the running weighted sum of k
+    p0, p1, p2, p3, p4, p5, p6 = vs, a1, vu, b1, c1, e1, g1  # the last stage's k
+    for stage in range(3):
+        c = h if stage < 2 else dt
+        r, rd = (rm, rdm) if stage < 2 else (re, rde)
+        vs_t, vu_t = vs + c * p1, vu + c * p3
+        a, b, _f, d0, d1, d2 = car_rates(car, kind, dp, zs + c * p0, vs_t, zu + c * p2, vu_t, s0 + c * p4, s1 + c * p5,
+                                         s2 + c * p6, r, rd, uc, v)
+        p0, p1, p2, p3, p4, p5, p6 = vs_t, a, vu_t, b, d0, d1, d2
+        if stage < 2:
+            q0, q1, q2, q3 = q0 + 2.0 * p0, q1 + 2.0 * p1, q2 + 2.0 * p2, q3 + 2.0 * p3
+            q4, q5, q6 = q4 + 2.0 * p4, q5 + 2.0 * p5, q6 + 2.0 * p6
+        else:
+            q0, q1, q2, q3, q4, q5, q6 = q0 + p0, q1 + p1, q2 + p2, q3 + p3, q4 + p4, q5 + p5, q6 + p6
+    w = dt / 6.0
+    return zs + w * q0, vs + w * q1, zu + w * q2, vu + w * q3, s0 + w * q4, s1 + w * q5, s2 + w * q6
 
 
 @numba.njit(cache=True)
+def rk4_step(x, r3, rd3, uc, v, car, kind, dp, dt):  # noqa: ANN001, ANN201, PLR0913
+    """One classical RK4 step (dt in s) of the state ``x`` in place; r3/rd3 = road (m, m/s) at
+    (start, middle, end-of-step left limit), ``uc`` the actuator force (N), ``v`` the damper
+    command (V), held over the step."""
+    a1, b1, _f, c1, e1, g1 = car_rates(car, kind, dp, x[0], x[1], x[2], x[3], x[4], x[5], x[6], r3[0], rd3[0], uc, v)
+    x[0], x[1], x[2], x[3], x[4], x[5], x[6] = rk4_stages(car, kind, dp, dt, r3[1], rd3[1], r3[2], rd3[2], uc, v, x[0],
+                                                          x[1], x[2], x[3], x[4], x[5], x[6], a1, b1, c1, e1, g1)
+
+
+@numba.njit(cache=True, inline="always")
 def _smallest_root(a2, a1, a0, hi):  # noqa: ANN001, ANN201
     """Smallest root of a2 u^2 + a1 u + a0 in [0, hi], or -1 if none (numerically stable)."""
     scale = abs(a1) + abs(a0) + abs(a2) * hi
@@ -205,7 +244,7 @@ def _smallest_root(a2, a1, a0, hi):  # noqa: ANN001, ANN201
     return -1.0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _rational(n0, n1, n2, d0, d1, u):  # noqa: ANN001, ANN201, PLR0913
     return (n0 + n1 * u + n2 * u * u) / (d0 + d1 * u)
 
@@ -284,64 +323,67 @@ def control(ck, cp, kind, dp, x, r, t, t_prev, pid):  # noqa: ANN001, ANN201, PL
 
 
 @numba.njit(cache=True)
-def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out, j):  # noqa: ANN001, ANN201, PLR0913
-    """Integrate one variant from state ``x`` over the sampled road; record into ``out[j]``.
+def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out):  # noqa: ANN001, ANN201, PLR0913
+    """Integrate one variant from state ``x`` over the sampled road; record into ``out``.
 
     rr/rrd: (3, n_steps) road elevation (m) and rate (m/s) at each step's start, middle and
     end (left limit); dr: (n_steps,) jump of r at each step's start; a jump carries the
     ct dr impulse when ``impulsive``; ref: (n_steps + 1,) the controller's reference r (m) at
     each grid point. Channels ``chans`` (indices of :data:`CHANNELS`) are written every
-    ``rec_every`` steps.
+    ``rec_every`` steps into ``out`` (n_chans, n_rec); ``x`` ends at the final state.
+
+    The state lives in scalars (registers) between steps; the first RK4 stage is also the recorded derivative at the step's start; the open
+    loop (``ck`` 0) calls no controller.
     """
     n_steps = rr.shape[1]
-    k1 = np.empty(STATE_SIZE)
-    k2 = np.empty(STATE_SIZE)
-    k3 = np.empty(STATE_SIZE)
-    k4 = np.empty(STATE_SIZE)
-    tmp = np.empty(STATE_SIZE)
-    r3 = np.empty(3)
-    rd3 = np.empty(3)
+    zs, vs, zu, vu, s0, s1, s2 = x[0], x[1], x[2], x[3], x[4], x[5], x[6]
+    state = np.empty(STATE_SIZE)  # the state as an array, for the controller
     pid = np.zeros(2)
+    uc, v, demand, current, inc, total, status = 0.0, cp[P_OWN_COMMAND], 0.0, 0.0, 0.0, 0.0, DELIVERED  # what ck 0 gives
     rec = 0
+    wait = 0  # steps to the next record
     for k in range(n_steps + 1):
         if k < n_steps and dr[k] != 0.0 and impulsive:
-            x[3] += car[5] * dr[k] / car[1]  # mu dvu = ct dr: the step's ct dr/dt impulse
+            vu += car[5] * dr[k] / car[1]  # mu dvu = ct dr: the step's ct dr/dt impulse
         col = k if k < n_steps else n_steps - 1
         row = 0 if k < n_steps else 2
-        r = rr[row, col]
-        uc, v, demand, current, inc, total, status = control(ck, cp, kind, dp, x, ref[k], k * dt, (k - 1) * dt, pid)
-        if k % rec_every == 0:
-            acc, f = derivative(x, r, rrd[row, col], uc, v, car, kind, dp, k1)
+        if ck != 0:
+            state[0], state[1], state[2], state[3], state[4], state[5], state[6] = zs, vs, zu, vu, s0, s1, s2
+            # kind + 0 is a plain int: one compiled controller serves every damper kind
+            uc, v, demand, current, inc, total, status = control(ck, cp, kind + 0, dp, state, ref[k], k * dt,
+                                                                 (k - 1) * dt, pid)
+        a1, b1, f, c1, e1, g1 = car_rates(car, kind, dp, zs, vs, zu, vu, s0, s1, s2, rr[row, col], rrd[row, col], uc, v)
+        if wait == 0:
+            values = (zs, vs, zu, vu, s0, s1, s2, a1, f, uc, v, current, inc, total, demand, float(status))  # CHANNELS
             for c in range(chans.size):
-                ch = chans[c]
-                if ch < STATE_SIZE:
-                    value = x[ch]
-                else:
-                    value = (acc, f, uc, v, current, inc, total, demand, float(status))[ch - STATE_SIZE]
-                out[j, c, rec] = value
+                out[c, rec] = values[chans[c]]
             rec += 1
+            wait = rec_every
+        wait -= 1
         if k == n_steps:
             break
-        for s in range(3):
-            r3[s] = rr[s, k]
-            rd3[s] = rrd[s, k]
-        rk4_step(x, r3, rd3, uc, v, car, kind, dp, dt, k1, k2, k3, k4, tmp)
+        zs, vs, zu, vu, s0, s1, s2 = rk4_stages(car, kind, dp, dt, rr[1, k], rrd[1, k], rr[2, k], rrd[2, k], uc, v, zs,
+                                                vs, zu, vu, s0, s1, s2, a1, b1, c1, e1, g1)
+    x[0], x[1], x[2], x[3], x[4], x[5], x[6] = zs, vs, zu, vu, s0, s1, s2
 
 
 @numba.njit(cache=True, parallel=True)
 def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out):  # noqa: ANN001, ANN201, PLR0913
     """Integrate every variant j (rows of x0, cars, dps, cps) over the road road_index[j].
 
-    rr/rrd: (n_roads, 3, n_steps); dr: (n_roads, n_steps); ref: (n_roads, n_steps + 1);
-    impulsive: (n_roads,).
-    Writes channels ``chans`` every ``rec_every`` steps into out (n_var, n_chans, n_rec).
+    x0: (n_var, STATE_SIZE) initial states; cars: (n_var, CAR_SIZE) car vectors; ``kind``:
+    every variant's damper kind, dps: (n_var, its vector size); ck: the controller code
+    (:data:`CONTROLLER_CODES`), cps: (n_var, CONTROLLER_SIZE); rr/rrd: (n_roads, 3, n_steps)
+    m and m/s; dr: (n_roads, n_steps) m; ref: (n_roads, n_steps + 1) m; impulsive: (n_roads,);
+    dt: the step (s). Writes channels ``chans`` every ``rec_every`` steps into out (n_var,
+    n_chans, n_rec).
     """
     n_var = x0.shape[0]
     for j in numba.prange(n_var):
         x = x0[j].copy()
         ri = road_index[j]
         run(x, cars[j], kind, dps[j], ck, cps[j], rr[ri], rrd[ri], dr[ri], ref[ri], impulsive[ri], dt, rec_every, chans,
-            out, j)
+            out[j])
 
 
 @numba.njit(cache=True)

@@ -39,7 +39,6 @@ from dataclasses import dataclass
 from typing import Protocol
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import integrators as _k
@@ -253,7 +252,6 @@ def _closed_loop_rk4(
     states = np.empty((n + 1, _k.STATE_SIZE))
     uc = np.zeros(n + 1)
     v = np.zeros(n + 1)
-    work = [np.empty(_k.STATE_SIZE) for _ in range(5)]
     controller.reset()
     for k in range(n + 1):
         if k < n and dr[k] != 0.0 and road.impulsive:
@@ -263,7 +261,7 @@ def _closed_loop_rk4(
         uc[k], v[k] = float(u_k), float(v_k)
         if k == n:
             break
-        _k.rk4_step(x, rr[:, k], rrd[:, k], uc[k], v[k], carv, kind, dp, dt, *work)
+        _k.rk4_step(x, rr[:, k], rrd[:, k], uc[k], v[k], carv, kind, dp, dt)
     t = np.arange(n + 1) * dt
     return _build_response(t, states, car, damper, road, uc, v, sampled)
 
@@ -333,6 +331,7 @@ def _reference(
 
         inside = (t_grid >= start - 1e-12) & (t_grid < stop - 1e-12)
         t_eval = np.append(np.clip(t_grid[inside], start, stop), stop)
+        from scipy.integrate import solve_ivp  # noqa: PLC0415 - the reference only; about 0.3 s to import
         sol = solve_ivp(rhs, (start, stop), x, method=solver, rtol=rtol, atol=atol, t_eval=t_eval)
         if not sol.success:
             raise SolverError(f"solve_ivp failed: {sol.message}", element="reference")
