@@ -1,43 +1,53 @@
 """Speed of robust verification on the built-in project (default study, optimized variant).
 
-Prints, with ``python benchmarks/robust.py [--per-worker N] [--full]``:
+Prints, with ``python benchmarks/robust.py [--per-worker N] [--repeat K] [--full]``:
 
 1. the cost of one sample against one warm deterministic evaluation (numba kernels compiled,
    no cached result) of every requirement, in this process, with the study's held usages (the
-   PID design) and with nothing held;
-2. the throughput of a local Dask cluster of 1 and of 2 worker processes (workers loaded and the
-   nominal design evaluated before the clock starts; the start-up is printed apart), and their
-   ratio (target >= 1.7);
+   PID design) and with nothing held, and the share of a sample the FEM cross-check of the
+   magnetics takes (the usages typed ``MagneticsCrossCheck``: three currents of one geometry);
+2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
+   ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
+   and the nominal design evaluated before the clock starts, the start-up printed apart), the
+   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7);
 3. the time 1,000 samples of every requirement take on 2 workers (target <= 5 min): measured
    with ``--full``, otherwise projected from the 2-worker throughput.
+
+The machine is shared: read the shares and ratios, and best-of-K, rather than absolute seconds.
 """
 
 from __future__ import annotations
 
 import argparse
-import logging
 import time
 
 import numpy as np
 
-from mrdamper.robust.batch import (
+from mrdamper import cli
+
+cli.limit_blas_threads()  # as the command line does, before numpy loads
+
+from mrdamper.robust.batch import (  # noqa: E402
     BatchTask,
     ResultStore,
+    SampleCache,
     evaluate_batch,
     nominal,
     nominal_overrides,
     prepared,
     warm,
 )
-from mrdamper.robust.document import Study, load_study, study_path
-from mrdamper.robust.executors import run_batches
-from mrdamper.robust.study import batches, draw_inputs, run_study
-from mrdamper.sysml.evaluator import Evaluator
-from mrdamper.verify.verdicts import judge
+from mrdamper.robust.document import Study, load_study, study_path  # noqa: E402
+from mrdamper.robust.executors import local_cluster, run_batches  # noqa: E402
+from mrdamper.robust.study import batches, draw_inputs, run_study  # noqa: E402
+from mrdamper.sysml.elements import ConstraintUsage  # noqa: E402
+from mrdamper.sysml.evaluator import Evaluator  # noqa: E402
+from mrdamper.verify.verdicts import judge  # noqa: E402
 
 TARGET_SAMPLES = 1000
 TARGET_SECONDS = 300.0
 TARGET_SPEEDUP = 1.7
+FEM_BLOCK = "MagneticsCrossCheck"  # model/magnetics_check.py: network against the axisymmetric FEM
 
 
 def _samples(count: int) -> tuple[Study, np.ndarray]:
@@ -70,34 +80,59 @@ def per_sample_cost(count: int) -> None:
         print(f"one sample of every requirement, holding {', '.join(held) or 'nothing'} ({count} samples, this "
               f"process): {sample_s:.2f} s ({1e3 * sample_s / n:.1f} ms per requirement) = "
               f"{sample_s / verify_s:.2f} x the warm evaluation")
+    fem_share(study, inputs)
 
 
-def throughput(workers: int, count: int) -> float:
-    """Samples per second of a local cluster of ``workers`` processes (start-up excluded)."""
+def fem_share(study: Study, inputs: np.ndarray) -> None:
+    """The time of the FEM cross-check usages per sample (one geometry, its currents; the study's
+    held usages) and their share of the sample, from the evaluator's own node times."""
+    ready = prepared(None, None, study.paths, study.held)
+    fem = [u.id for u in ready.model.elements(ConstraintUsage) if u.type == FEM_BLOCK]
+    fem_s = total_s = 0.0
+    for row in inputs:
+        overrides = {p: float(v) for p, v in zip(study.paths, row, strict=True)}
+        started = time.perf_counter()
+        cache = SampleCache(ready.nominal.cache)
+        evaluation = Evaluator(cache=cache).evaluate(ready.model, overrides)  # type: ignore[arg-type]
+        judge(ready.model, evaluation)
+        total_s += time.perf_counter() - started
+        fem_s += sum(evaluation.nodes[i].seconds for i in fem if evaluation.nodes[i].computed)
+    print(f"FEM cross-check ({len(fem)} currents of one geometry, {', '.join(sorted(fem))}): "
+          f"{fem_s / len(inputs):.3f} s per sample = {100 * fem_s / total_s:.0f} % of the sample")
+
+
+def throughput(workers: int, count: int, repeat: int = 1) -> float:
+    """Samples per second of the local cluster of ``workers`` processes ``mrdamper robust`` starts
+    (start-up excluded), the best of ``repeat`` runs of the same ``count`` samples."""
     import distributed  # noqa: PLC0415
 
     study, inputs = _samples(count)
     tasks = batches(None, None, study, inputs)
     started = time.perf_counter()
-    with distributed.LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  silence_logs=logging.ERROR) as cluster, distributed.Client(cluster) as client:
+    with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
         client.run(warm, None, None, study.paths, study.held)
         ready = time.perf_counter()
-        run_batches(tasks, scheduler=cluster.scheduler_address)
-        seconds = time.perf_counter() - ready
-    print(f"{workers} worker(s): {count} samples in {seconds:.1f} s = {count / seconds:.3f} samples/s "
-          f"(start-up and nominal evaluation {ready - started:.1f} s)")
+        runs = []
+        for _ in range(repeat):
+            begun = time.perf_counter()
+            run_batches(tasks, scheduler=cluster.scheduler_address)
+            runs.append(time.perf_counter() - begun)
+    seconds = min(runs)
+    print(f"{workers} worker(s): {count} samples in {seconds:.1f} s = {count / seconds:.3f} samples/s, best of "
+          f"{repeat} ({', '.join(f'{count / r:.3f}' for r in runs)}) (start-up and nominal evaluation "
+          f"{ready - started:.1f} s)")
     return count / seconds
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--per-worker", type=int, default=8, help="samples per worker in the timed runs")
+    parser.add_argument("--repeat", type=int, default=3, help="timed runs per cluster (the best is kept)")
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()
     per_sample_cost(4)
-    one = throughput(1, args.per_worker)
-    two = throughput(2, 2 * args.per_worker)
+    one = throughput(1, args.per_worker, args.repeat)
+    two = throughput(2, 2 * args.per_worker, args.repeat)
     print(f"2 workers / 1 worker: {two / one:.2f} x (target >= {TARGET_SPEEDUP})")
     if args.full:
         started = time.perf_counter()

@@ -11,14 +11,30 @@ loses its tasks, and the scheduler runs them again elsewhere (``distributed.sche
 allowed-failures``). Results are placed by batch index, whichever order they finish in and
 however often a batch ran, so every sample is counted exactly once and the same seed gives
 the same arrays on every scheduler.
+
+Threads: the batches are the parallelism, so a worker runs each batch on one thread. The local
+cluster's processes start with one BLAS/OpenMP/numba thread (:data:`SINGLE_THREADED`), and every
+task also sets numba's thread count to 1 in the thread that runs it (:func:`evaluate_on_worker`),
+so that a worker started by ``dask worker`` (or a ``LocalCluster`` started without that
+environment) does not run numba's ``prange`` kernels on every core from every worker process:
+with one worker per core, numba's default (a thread per core in each worker) puts a thread of
+every worker on every core.
+
+Memory: Dask starts its worker processes with ``MALLOC_TRIM_THRESHOLD_=65536`` (its
+``distributed.nanny.pre-spawn-environ``), which hands freed memory back to the system at once
+and turns off glibc's adaptive mmap threshold, so every temporary array of the field solver's
+Newton steps is mapped and faulted in afresh. The local cluster starts its workers without it
+(glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
+it, with 5 x the page faults (61,000 against 12,000 a sample).
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
 import uuid
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
 from mrdamper.errors import MrdamperError
@@ -29,8 +45,12 @@ SERIAL = "serial"
 RETRIES = 2
 #: Seconds to wait for a remote scheduler to answer.
 CONNECT_TIMEOUT_S = 20
-_SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
-                    "NUMBA_NUM_THREADS": "1"}
+#: Environment of the local cluster's worker processes: one thread for BLAS, OpenMP and numba.
+SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
+                   "NUMBA_NUM_THREADS": "1"}
+
+#: The Dask setting the local cluster drops (None keeps it out of the workers' environment).
+DROPPED_DASK_SETTING = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
 
 Progress = Callable[[int, int], None]
 
@@ -62,10 +82,7 @@ def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, wor
         return results
     distributed = _distributed()
     if scheduler is None:
-        count = workers or os.cpu_count() or 1
-        with distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
-                                      dashboard_address=None, silence_logs=logging.ERROR,
-                                      env=_SINGLE_THREADED) as cluster, distributed.Client(cluster) as client:
+        with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
             return _on_client(client, tasks, report)
     try:
         client = distributed.Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
@@ -73,6 +90,32 @@ def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, wor
         raise ClusterError(f"cannot reach the Dask scheduler at {scheduler}: {err}") from None
     with client:
         return _on_client(client, tasks, report)
+
+
+@contextlib.contextmanager
+def local_cluster(workers: int | None = None) -> Iterator[Any]:
+    """The ``distributed.LocalCluster`` a study without a scheduler address runs on: ``workers``
+    processes (default one per core) of one thread each, single-threaded BLAS and numba, and
+    glibc's own malloc trimming in place of Dask's (:data:`DROPPED_DASK_SETTING`); closed on exit."""
+    distributed = _distributed()
+    import dask  # noqa: PLC0415 - installed with distributed
+
+    count = workers or os.cpu_count() or 1
+    with dask.config.set({DROPPED_DASK_SETTING: None}), distributed.LocalCluster(
+            n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR,
+            env=SINGLE_THREADED) as cluster:
+        yield cluster
+
+
+def evaluate_on_worker(task: BatchTask) -> BatchResult:
+    """:func:`~mrdamper.robust.batch.evaluate_batch` on one numba thread (the function a Dask task
+    runs): numba's thread count is per calling thread, so it is set here, in the thread that runs
+    the batch, whatever the worker's environment says."""
+    import numba  # noqa: PLC0415 - loaded by the model anyway
+
+    if numba.get_num_threads() != 1:
+        numba.set_num_threads(1)
+    return evaluate_batch(task)
 
 
 def _distributed() -> Any:  # noqa: ANN401 - the module
@@ -91,7 +134,7 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
     if len(set(seen.values())) > 1:
         raise ClusterError(f"the workers see different projects (requirement counts {sorted(set(seen.values()))})")
     run = uuid.uuid4().hex[:12]
-    futures = [client.submit(evaluate_batch, task, key=f"mrdamper-robust-{run}-{i:06d}", retries=RETRIES,
+    futures = [client.submit(evaluate_on_worker, task, key=f"mrdamper-robust-{run}-{i:06d}", retries=RETRIES,
                              pure=False) for i, task in enumerate(tasks)]
     position = {future.key: i for i, future in enumerate(futures)}
     results: list[BatchResult | None] = [None] * len(tasks)
@@ -109,4 +152,5 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
     return results  # type: ignore[return-value]
 
 
-__all__ = ["CONNECT_TIMEOUT_S", "RETRIES", "SERIAL", "ClusterError", "describe", "run_batches"]
+__all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED", "ClusterError",
+           "describe", "evaluate_on_worker", "local_cluster", "run_batches"]

@@ -14,11 +14,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 import numpy as np
-import skfem
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import _checks
-from mrdamper.solvers.fem.magnetostatics import FieldSolution, solve_magnetostatics
+from mrdamper.solvers.fem.magnetostatics import (
+    FieldSolution,
+    discretisation,
+    solve_magnetostatics,
+)
 from mrdamper.solvers.fem.materials import reluctivity_of
 from mrdamper.solvers.fem.mesh import Layout, build_mesh, check_breaks
 from mrdamper.solvers.magnetic import MagneticMaterial
@@ -84,7 +87,7 @@ def solve_layout(
     density = {name: _checks.finite(name, turns) / region_area(layout, name) for name, turns in ampere_turns.items()}
     initial = None
     if start is not None:
-        locations = skfem.CellBasis(mesh.mesh, skfem.ElementQuad2()).doflocs
+        locations = discretisation(mesh).basis.doflocs
         initial = start.potential_at(locations[0], locations[1])
     return solve_magnetostatics(mesh, {name: reluctivity_of(m) for name, m in materials.items()}, density,
                                 initial_potential=initial, open_sides=open_sides)

@@ -22,17 +22,31 @@ Newton's method with the exact Jacobian
 and a backtracking line search on the residual norm; converged when the residual of the free
 degrees of freedom is at most :data:`NEWTON_TOLERANCE` times the source vector's norm, a
 :class:`~mrdamper.errors.SolverError` after :data:`MAX_NEWTON_ITERATIONS` steps.
+
+What depends on the mesh only (the basis, the curl of every basis function at every quadrature
+point, the Dirichlet degrees of freedom and the sparsity of the Jacobian) is a
+:class:`Discretisation`, built once per mesh (:func:`discretisation`) and shared by every
+solve on it: the currents of one geometry, the Newton steps and line-search trials of one
+solve. Each Newton step assembles its element matrices as one batched product and adds them
+into the fixed pattern, in place of a form evaluated per pair of basis functions; the answers
+are those of the same weak form (tests/solvers/fem/test_fem_assembly.py checks the assembly
+against scikit-fem's). The first step from A = 0 solves with the Jacobian at zero field, which
+depends on each region's initial reluctivity and not on the current: its factorisation is kept
+with the discretisation, so the currents of one geometry factorise it once (the same matrix,
+hence the same factors and the same bits, whichever current comes first).
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import dataclass
+import threading
+import weakref
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
 
 import numpy as np
 import skfem
-from scipy.sparse.linalg import splu
-from skfem import BilinearForm, LinearForm, asm
+from scipy.sparse import csc_matrix
+from scipy.sparse.linalg import SuperLU, splu
 
 from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import _checks
@@ -43,32 +57,147 @@ NEWTON_TOLERANCE = 1e-8  # relative residual ||R|| / ||F||
 MAX_NEWTON_ITERATIONS = 40
 MAX_STEP_HALVINGS = 12
 INTEGRATION_ORDER = 5  # 3 x 3 Gauss points: exact for the linear problem on rectangles
+#: Factorised zero-field Jacobians a discretisation keeps (one per set of materials and open sides).
+KEPT_ZERO_FIELD_FACTORS = 2
 #: Sides of the rectangular domain that may carry the natural condition (the axis may not).
 SIDES = ("bottom", "top", "outer")
 
 
-def _curl(u: skfem.element.DiscreteField, inv_r: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    return -u.grad[1], u.grad[0] + np.asarray(u) * inv_r  # B_r = -dA/dz, B_z = dA/dr + A/r
+@dataclass(frozen=True, eq=False)
+class FreePattern:
+    """The Dirichlet condition of one choice of open sides on one mesh, and the sparsity of the
+    Jacobian restricted to the free degrees of freedom (CSC, rows sorted in each column).
+
+    fixed, free     global dofs with A = 0, and the others (sorted)
+    indptr, indices the CSC structure of the free-free Jacobian (free-dof numbering)
+    entries         positions in the flattened (elements, 9, 9) element matrices that couple
+                    two free dofs, in element order
+    slots           the CSC data index each of those entries adds into
+    """
+
+    fixed: np.ndarray
+    free: np.ndarray
+    indptr: np.ndarray
+    indices: np.ndarray
+    entries: np.ndarray
+    slots: np.ndarray
+
+    @property
+    def nnz(self) -> int:
+        """Stored entries of the free-free Jacobian."""
+        return int(self.indices.size)
 
 
-# The coefficients below carry the r of the volume element: m = r (nu I + kappa B B^T),
-# h = r nu B (= r H), jr = r J; inv_r = 1/r at the quadrature points.
-@BilinearForm
-def _jacobian(u, v, w):  # noqa: ANN001, ANN202 - skfem form signature
-    ur, uz = _curl(u, w.inv_r)
-    vr, vz = _curl(v, w.inv_r)
-    return ur * (w.mrr * vr + w.mrz * vz) + uz * (w.mrz * vr + w.mzz * vz)
+@dataclass(frozen=True, eq=False)
+class Discretisation:
+    """Everything a solve on one mesh needs that no current, material or potential changes.
+
+    basis           quadratic Lagrange quadrilaterals, 3 x 3 Gauss points (skfem ``CellBasis``)
+    element_dofs    (elements, 9) global dof of each local basis function
+    r_m             (elements, points) radius of each quadrature point, m
+    dx_m2           (elements, points) Gauss weight times |det J| of each point, m^2
+    curl_per_m      (elements, 2 x points, 9) curl of each basis function at the points, 1/m:
+                    the first ``points`` rows are -dphi/dz (its B_r), the others dphi/dr + phi/r
+                    (its B_z)
+    curl_t_per_m    the same, transposed to (elements, 9, 2 x points) for the assembly
+    source_m3       (elements, 9) int phi r dr dz of each basis function over its element, m^3
+                    (the source vector of a unit current density, element by element)
+    """
+
+    basis: skfem.CellBasis
+    element_dofs: np.ndarray
+    r_m: np.ndarray
+    dx_m2: np.ndarray
+    curl_per_m: np.ndarray
+    curl_t_per_m: np.ndarray
+    source_m3: np.ndarray
+    _patterns: dict[tuple[str, ...], FreePattern] = field(default_factory=dict, repr=False)
+    _zero_field_factors: dict[tuple, SuperLU] = field(default_factory=dict, repr=False)
+
+    @property
+    def points(self) -> int:
+        """Quadrature points per element."""
+        return int(self.r_m.shape[1])
+
+    def flux_density(self, potential: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(B_r, B_z) in T at every quadrature point, shape (elements, points), of A_phi (Wb/m)
+        at the dofs."""
+        b = np.matmul(self.curl_per_m, potential[self.element_dofs][:, :, None])[:, :, 0]
+        return b[:, :self.points], b[:, self.points:]
+
+    def add_to_dofs(self, local: np.ndarray) -> np.ndarray:
+        """A global vector (dofs) from one value per element and local basis function."""
+        return np.bincount(self.element_dofs.ravel(), weights=local.ravel(), minlength=self.basis.N)
+
+    def pattern(self, open_sides: tuple[str, ...]) -> FreePattern:
+        """The Dirichlet dofs of ``open_sides`` and the free-free sparsity (cached)."""
+        key = tuple(sorted(open_sides))
+        found = self._patterns.get(key)
+        if found is None:
+            found = self._patterns.setdefault(key, _free_pattern(self, _dirichlet_dofs(self.basis, key)))
+        return found
+
+    def zero_field_factor(self, key: tuple, factorise: Callable[[], SuperLU]) -> SuperLU:
+        """The factorised Jacobian at A = 0 for ``key`` (open sides and every region's nu and kappa
+        at B = 0), from ``factorise`` the first time; the last :data:`KEPT_ZERO_FIELD_FACTORS` are kept."""
+        with _LOCK:
+            found = self._zero_field_factors.get(key)
+        if found is None:
+            found = factorise()
+            with _LOCK:
+                found = self._zero_field_factors.setdefault(key, found)
+                while len(self._zero_field_factors) > KEPT_ZERO_FIELD_FACTORS:
+                    del self._zero_field_factors[next(iter(self._zero_field_factors))]
+        return found
 
 
-@LinearForm
-def _residual(v, w):  # noqa: ANN001, ANN202
-    vr, vz = _curl(v, w.inv_r)
-    return w.hr * vr + w.hz * vz - w.jr * np.asarray(v)
+def _free_pattern(disc: Discretisation, fixed: np.ndarray) -> FreePattern:
+    n = disc.basis.N
+    free = np.setdiff1d(np.arange(n), fixed)
+    number = np.full(n, -1, dtype=np.int64)
+    number[free] = np.arange(free.size)
+    local = number[disc.element_dofs]  # (elements, 9), -1 on the boundary
+    k = local.shape[1]
+    rows = np.broadcast_to(local[:, :, None], (local.shape[0], k, k)).ravel()  # test function i
+    cols = np.broadcast_to(local[:, None, :], (local.shape[0], k, k)).ravel()  # trial function j
+    entries = np.flatnonzero((rows >= 0) & (cols >= 0))
+    keys = cols[entries] * free.size + rows[entries]  # column-major: CSC order
+    unique, slots = np.unique(keys, return_inverse=True)
+    indptr = np.searchsorted(unique // free.size, np.arange(free.size + 1))
+    return FreePattern(fixed=fixed, free=free, indptr=indptr.astype(np.int32),
+                       indices=(unique % free.size).astype(np.int32), entries=entries, slots=slots.ravel())
 
 
-@LinearForm
-def _source(v, w):  # noqa: ANN001, ANN202
-    return w.jr * np.asarray(v)
+def _discretise(mesh: skfem.MeshQuad) -> Discretisation:
+    basis = skfem.CellBasis(mesh, skfem.ElementQuad2(), intorder=INTEGRATION_ORDER)
+    r = np.asarray(basis.global_coordinates())[0]
+    inv_r = 1.0 / r
+    k = basis.Nbfun
+    phi = np.stack([np.asarray(basis.basis[i][0]) for i in range(k)], axis=-1)  # (elements, points, 9)
+    grad = np.stack([basis.basis[i][0].grad for i in range(k)], axis=-1)  # (2, elements, points, 9)
+    curl = np.concatenate((-grad[1], grad[0] + phi * inv_r[:, :, None]), axis=1)  # B_r = -dA/dz, B_z = dA/dr + A/r
+    dx = np.asarray(basis.dx)
+    return Discretisation(
+        basis=basis, element_dofs=np.ascontiguousarray(basis.element_dofs.T), r_m=r, dx_m2=dx,
+        curl_per_m=np.ascontiguousarray(curl), curl_t_per_m=np.ascontiguousarray(curl.transpose(0, 2, 1)),
+        source_m3=np.einsum("eq,eqk->ek", r * dx, phi),
+    )
+
+
+_DISCRETISATIONS: weakref.WeakKeyDictionary[RegionMesh, Discretisation] = weakref.WeakKeyDictionary()
+_LOCK = threading.Lock()
+
+
+def discretisation(region_mesh: RegionMesh) -> Discretisation:
+    """The discretisation of a region mesh, built on first use and kept as long as the mesh
+    (:func:`~mrdamper.solvers.fem.mesh.build_mesh` keeps the meshes of recent layouts)."""
+    with _LOCK:
+        found = _DISCRETISATIONS.get(region_mesh)
+    if found is None:
+        found = _discretise(region_mesh.mesh)
+        with _LOCK:
+            found = _DISCRETISATIONS.setdefault(region_mesh, found)
+    return found
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,16 +222,15 @@ class FieldSolution:
 
     def flux_density_at_quadrature(self) -> tuple[np.ndarray, np.ndarray]:
         """(B_r, B_z) in T at every quadrature point, shape (elements, points)."""
-        return _flux_density(self.basis, self.potential)
+        return discretisation(self.region_mesh).flux_density(self.potential)
 
     def field_at_quadrature(self) -> np.ndarray:
         """|H| in A/m at every quadrature point, each element by its material."""
         br, bz = self.flux_density_at_quadrature()
         b = np.hypot(br, bz)
         h = np.empty_like(b)
-        for code, material in enumerate(self.reluctivity):
-            rows = self.region_mesh.element_region == code
-            h[rows] = material.evaluate(b[rows])[0] * b[rows]
+        for material, elements in _material_groups(self.reluctivity, self.region_mesh.element_region):
+            h[elements] = material.evaluate(b[elements])[0] * b[elements]
         return h
 
     def potential_at(self, r_m: np.ndarray, z_m: np.ndarray) -> np.ndarray:
@@ -119,22 +247,42 @@ class FieldSolution:
         return -grad[1], grad[0] + value / np.ravel(r_m)
 
     def _at_points(self, r_m: np.ndarray, z_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        # skfem's probes() searches candidate elements by brute force; the tensor grid finds them directly
+        # skfem's probes() searches candidate elements by brute force; the tensor grid finds them
+        # directly, and its elements are rectangles, so the map from the reference square is
+        # affine and is inverted exactly (skfem's invF iterates Newton on the bilinear map)
         points = np.vstack((np.ravel(r_m), np.ravel(z_m))).astype(float)
         cells = self.region_mesh.find_elements(points[0], points[1])
-        mapping, elem = self.basis.mapping, self.basis.elem
-        local = mapping.invF(points[:, :, None], tind=cells)
+        mesh, elem = self.basis.mesh, self.basis.elem
+        corners = mesh.p[:, mesh.t[:, cells]]  # (r/z, vertex, point)
+        origin, along_x, along_y = corners[:, 0], corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0]
+        det = along_x[0] * along_y[1] - along_x[1] * along_y[0]
+        offset = points - origin
+        local = np.vstack(((offset[0] * along_y[1] - offset[1] * along_y[0]) / det,
+                           (along_x[0] * offset[1] - along_x[1] * offset[0]) / det))
+        # d(local)/d(r, z): rows the local coordinates, columns r and z
+        inverse = ((along_y[1] / det, -along_y[0] / det), (-along_x[1] / det, along_x[0] / det))
         value, grad = np.zeros(points.shape[1]), np.zeros_like(points)
         for k in range(self.basis.Nbfun):
-            phi = elem.gbasis(mapping, local, k, tind=cells)[0]
+            phi, dphi = elem.lbasis(local, k)
             coefficient = self.potential[self.basis.element_dofs[k, cells]]
-            value += coefficient * np.asarray(phi)[:, 0]
-            grad += coefficient * phi.grad[:, :, 0]
+            value += coefficient * phi
+            grad[0] += coefficient * (inverse[0][0] * dphi[0] + inverse[1][0] * dphi[1])
+            grad[1] += coefficient * (inverse[0][1] * dphi[0] + inverse[1][1] * dphi[1])
         return value, grad
 
 
-def _flux_density(basis: skfem.CellBasis, potential: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    return _curl(basis.interpolate(potential), 1.0 / np.asarray(basis.global_coordinates())[0])
+def _material_groups(materials: tuple[Reluctivity, ...], element_region: np.ndarray
+                     ) -> list[tuple[Reluctivity, np.ndarray]]:
+    """The elements of each distinct material (regions that share one are evaluated in one call)."""
+    groups: list[tuple[Reluctivity, list[int]]] = []
+    for code, material in enumerate(materials):
+        for known, codes in groups:
+            if known is material or bool(known == material):
+                codes.append(code)
+                break
+        else:
+            groups.append((material, [code]))
+    return [(material, np.flatnonzero(np.isin(element_region, codes))) for material, codes in groups]
 
 
 def _check_regions(
@@ -169,44 +317,67 @@ def _dirichlet_dofs(basis: skfem.CellBasis, open_sides: tuple[str, ...]) -> np.n
 
 
 class _Newton:
-    """State of one Newton solve: the assembled residual at a potential."""
+    """State of one Newton solve: the assembled residual at a potential.
 
-    def __init__(self, basis: skfem.CellBasis, materials: tuple[Reluctivity, ...],
+    The coefficients at the quadrature points carry r dx (the r of the volume element and the
+    point's weight dx): m = r dx (nu I + kappa B B^T), h = r dx nu B (= r dx H)."""
+
+    def __init__(self, disc: Discretisation, materials: tuple[Reluctivity, ...],
                  element_region: np.ndarray, element_current: np.ndarray, open_sides: tuple[str, ...]) -> None:
-        self.basis = basis
-        self.materials = materials
-        self.rows = [element_region == code for code in range(len(materials))]
-        self.r = np.asarray(basis.global_coordinates())[0]
-        self.inv_r = 1.0 / self.r
-        self.jr = element_current[:, None] * self.r
-        self.fixed = _dirichlet_dofs(basis, open_sides)
-        self.free = np.setdiff1d(np.arange(basis.N), self.fixed)
+        self.disc = disc
+        self.groups = _material_groups(materials, element_region)
+        self.pattern = disc.pattern(open_sides)
+        at_zero = [material.evaluate(np.zeros(1)) for material in materials]  # nu, kappa at B = 0
+        self.zero_field_key = (tuple(sorted(open_sides)),
+                               tuple((float(nu[0]), float(kappa[0])) for nu, kappa in at_zero))
+        self.fixed, self.free = self.pattern.fixed, self.pattern.free
+        self.source = disc.add_to_dofs(element_current[:, None] * disc.source_m3)  # int J v r dr dz
+        self.r_dx = disc.r_m * disc.dx_m2
 
     def fields(self, potential: np.ndarray) -> dict[str, np.ndarray]:
-        """r H and r (nu I + kappa B B^T) at the quadrature points."""
-        br, bz = _flux_density(self.basis, potential)
+        """r dx H (A) and r dx (nu I + kappa B B^T) (m^3/H) at the quadrature points."""
+        br, bz = self.disc.flux_density(potential)
         b = np.hypot(br, bz)
         nu, kappa = np.empty_like(b), np.empty_like(b)
-        for rows, material in zip(self.rows, self.materials, strict=True):
-            nu[rows], kappa[rows] = material.evaluate(b[rows])
-        nu_r, kappa_r = nu * self.r, kappa * self.r
+        for material, elements in self.groups:
+            nu[elements], kappa[elements] = material.evaluate(b[elements])
+        nu_r, kappa_r = nu * self.r_dx, kappa * self.r_dx
         return {
             "hr": nu_r * br, "hz": nu_r * bz,
             "mrr": nu_r + kappa_r * br * br, "mrz": kappa_r * br * bz, "mzz": nu_r + kappa_r * bz * bz,
         }
 
     def residual(self, fields: dict[str, np.ndarray]) -> tuple[np.ndarray, float]:
-        """Residual vector and the norm of its free part."""
-        res = asm(_residual, self.basis, hr=fields["hr"], hz=fields["hz"], jr=self.jr, inv_r=self.inv_r)
+        """Residual vector int (nu B . curl v - J v) r dr dz and the norm of its free part."""
+        h = np.concatenate((fields["hr"], fields["hz"]), axis=1)[:, :, None]
+        res = self.disc.add_to_dofs(np.matmul(self.disc.curl_t_per_m, h)[:, :, 0]) - self.source
         return res, float(np.linalg.norm(res[self.free]))
 
-    def step(self, fields: dict[str, np.ndarray], residual: np.ndarray) -> np.ndarray:
-        """Newton increment (zero on the Dirichlet boundary)."""
-        jac = asm(_jacobian, self.basis, mrr=fields["mrr"], mrz=fields["mrz"], mzz=fields["mzz"],
-                  inv_r=self.inv_r).tocsc()[self.free][:, self.free]
-        increment = np.zeros_like(residual)
+    def jacobian(self, fields: dict[str, np.ndarray]) -> csc_matrix:
+        """The Jacobian on the free dofs, int curl du . m curl v dr dz (CSC, symmetric)."""
+        curl = self.disc.curl_per_m
+        q = self.disc.points
+        cr, cz = curl[:, :q], curl[:, q:]
+        mrr, mrz, mzz = fields["mrr"][:, :, None], fields["mrz"][:, :, None], fields["mzz"][:, :, None]
+        flux = np.concatenate((mrr * cr + mrz * cz, mrz * cr + mzz * cz), axis=1)  # m curl du per point
+        local = np.matmul(self.disc.curl_t_per_m, flux)  # (elements, test i, trial j)
+        p = self.pattern
+        data = np.bincount(p.slots, weights=local.ravel()[p.entries], minlength=p.nnz)
+        return csc_matrix((data, p.indices, p.indptr), shape=(p.free.size, p.free.size))
+
+    def factorise(self, fields: dict[str, np.ndarray]) -> SuperLU:
+        """The sparse LU of the Jacobian at ``fields``."""
         # symmetric positive definite: minimum degree on A^T + A, symmetric pivoting
-        lu = splu(jac, permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+        return splu(self.jacobian(fields), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
+
+    def step(self, fields: dict[str, np.ndarray], residual: np.ndarray, *, at_zero: bool = False) -> np.ndarray:
+        """Newton increment (zero on the Dirichlet boundary); ``at_zero`` when ``fields`` are those
+        of A = 0, whose factorised Jacobian the discretisation keeps."""
+        increment = np.zeros_like(residual)
+        if at_zero:
+            lu = self.disc.zero_field_factor(self.zero_field_key, lambda: self.factorise(fields))
+        else:
+            lu = self.factorise(fields)
         increment[self.free] = lu.solve(-residual[self.free])
         return increment
 
@@ -231,9 +402,10 @@ def solve_magnetostatics(
     materials, element_current = _check_regions(region_mesh, reluctivity, current_density_a_per_m2)
     _checks.in_range("tolerance", tolerance, 1e-14, 1e-2)
     _checks.count("max_iterations", max_iterations)
-    basis = skfem.CellBasis(region_mesh.mesh, skfem.ElementQuad2(), intorder=INTEGRATION_ORDER)
-    newton = _Newton(basis, materials, region_mesh.element_region, element_current, tuple(open_sides))
-    source = float(np.linalg.norm(asm(_source, basis, jr=newton.jr)[newton.free]))
+    disc = discretisation(region_mesh)
+    basis = disc.basis
+    newton = _Newton(disc, materials, region_mesh.element_region, element_current, tuple(open_sides))
+    source = float(np.linalg.norm(newton.source[newton.free]))
     potential = basis.zeros() if initial_potential is None else np.array(initial_potential, dtype=float)
     if potential.shape != (basis.N,):
         raise ParameterError(f"must have {basis.N} values, got {potential.shape}", element="initial_potential")
@@ -246,7 +418,7 @@ def solve_magnetostatics(
                                  norm / source if source > 0.0 else 0.0)
         if iteration == max_iterations:
             break
-        increment = newton.step(fields, residual)
+        increment = newton.step(fields, residual, at_zero=iteration == 0 and not potential.any())
         for halving in range(MAX_STEP_HALVINGS + 1):
             alpha = 0.5**halving
             trial = potential + alpha * increment

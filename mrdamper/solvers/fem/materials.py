@@ -4,7 +4,9 @@ The Newton iteration needs nu = H / B and its derivative at every quadrature poi
 vectorised call. A linear material is exact; a nonlinear one (Frohlich-Kennelly steel,
 Carlson's MRF-132DG) is tabulated once from its own ``field_from_flux_density`` and
 interpolated by a monotone C1 cubic (PCHIP), so the curve is the material's, not a copy.
-Above the table, H grows with slope 1/mu0 (full saturation, dB/dH -> mu0).
+Above the table, H grows with slope 1/mu0 (full saturation, dB/dH -> mu0). The Newton
+iteration evaluates H and dH/dB of the cubics itself (one interval search and one Horner
+pass for both), the same polynomials scipy's ``PPoly`` evaluates, without its per-call checks.
 """
 
 from __future__ import annotations
@@ -61,6 +63,16 @@ class TabulatedReluctivity:
         self._dh = self._h.derivative()
         self._h_top = float(h[-1])
         self._nu_initial = float(self._dh(0.0))
+        self._breaks = np.ascontiguousarray(self._h.x)  # T
+        self._cubic = np.ascontiguousarray(self._h.c.T)  # (intervals, 4): A/m per T^3 .. A/m, highest power first
+
+    def _field_and_slope(self, flux_density_t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """H (A/m) and dH/dB (A/(m T)) of the table's cubics at 0 <= |B| <= TABLE_TOP_T."""
+        i = np.clip(np.searchsorted(self._breaks, flux_density_t, side="right") - 1, 0, len(self._breaks) - 2)
+        s = flux_density_t - self._breaks[i]
+        c = self._cubic[i]
+        c3, c2, c1, c0 = c[..., 0], c[..., 1], c[..., 2], c[..., 3]
+        return ((c3 * s + c2) * s + c1) * s + c0, (3.0 * c3 * s + 2.0 * c2) * s + c1
 
     def field_a_per_m(self, flux_density_t: np.ndarray) -> np.ndarray:
         """H in A/m at |B| in T."""
@@ -73,9 +85,12 @@ class TabulatedReluctivity:
         """nu = H/B in m/H and kappa = (dH/dB - nu) / B^2 at |B| in T."""
         b = np.abs(np.asarray(flux_density_t, dtype=float))
         small = b < _SMALL_B_T
+        above = b > TABLE_TOP_T
         safe = np.where(small, 1.0, b)
-        nu = np.where(small, self._nu_initial, self.field_a_per_m(safe) / safe)
-        slope = np.where(b > TABLE_TOP_T, 1.0 / MU0, self._dh(np.minimum(b, TABLE_TOP_T)))
+        h, slope = self._field_and_slope(np.minimum(safe, TABLE_TOP_T))
+        h = np.where(above, self._h_top + (b - TABLE_TOP_T) / MU0, h)
+        nu = np.where(small, self._nu_initial, h / safe)
+        slope = np.where(above, 1.0 / MU0, slope)
         kappa = np.where(small, 0.0, (slope - nu) / safe**2)
         return nu, kappa
 

@@ -7,12 +7,19 @@ small next to breakpoints that ask for it (the MR-fluid gap, the pole edges) and
 fixed rate away from them. One uniform refinement halves every cell, so the meshes of
 successive refinements are nested. :func:`damper_layout` is the layout of the single-coil
 piston of thesis figure 4.1, its upper half (lengths in metres throughout).
+
+A mesh is a function of its layout and refinement only, so :func:`build_mesh` keeps the last
+:data:`CACHED_MESHES` meshes of up to :data:`CACHED_MESH_ELEMENTS` elements and hands the same
+:class:`RegionMesh` to every solve of an equal layout (the currents of one geometry), which then
+shares its discretisation (:func:`mrdamper.solvers.fem.magnetostatics.discretisation`).
 """
 
 from __future__ import annotations
 
 import functools
 import math
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -35,6 +42,11 @@ FAR_FIELD_FACTOR = 2.0
 #: Largest mesh the solver builds (elements) and most uniform refinements.
 MAX_ELEMENTS = 400_000
 MAX_REFINEMENT = 4
+#: Meshes :func:`build_mesh` keeps (the most recently used), and the largest it keeps (elements):
+#: a kept mesh holds its discretisation, about 6.5 kB per element (basis, curl tables, Jacobian
+#: sparsity, a factorised zero-field Jacobian); the damper's base mesh has about 1,000 elements.
+CACHED_MESHES = 4
+CACHED_MESH_ELEMENTS = 5_000
 #: Sides of :func:`damper_layout` with the natural condition: the mid-plane z = 0.
 DAMPER_OPEN_SIDES = ("bottom",)
 #: Regions of :func:`damper_layout` that are steel, by part of the magnetic circuit.
@@ -199,10 +211,31 @@ def _check_features(layout: Layout, outer_m: float) -> None:
                 )
 
 
+_MESHES: OrderedDict[tuple[Layout, int], RegionMesh] = OrderedDict()
+_MESHES_LOCK = threading.Lock()
+
+
 def build_mesh(layout: Layout, refinement: int = 0) -> RegionMesh:
-    """The graded tensor mesh of a layout after ``refinement`` uniform refinements."""
+    """The graded tensor mesh of a layout after ``refinement`` uniform refinements (the same
+    object for an equal layout while it is among the :data:`CACHED_MESHES` kept)."""
     if _checks.count("refinement", refinement) > MAX_REFINEMENT:
         raise ParameterError(f"must be at most {MAX_REFINEMENT}, got {refinement!r}", element="refinement")
+    key = (layout, refinement)
+    with _MESHES_LOCK:
+        found = _MESHES.get(key)
+        if found is not None:
+            _MESHES.move_to_end(key)
+            return found
+    mesh = _build_mesh(layout, refinement)
+    if mesh.mesh.nelements <= CACHED_MESH_ELEMENTS:
+        with _MESHES_LOCK:
+            mesh = _MESHES.setdefault(key, mesh)
+            while len(_MESHES) > CACHED_MESHES:
+                _MESHES.popitem(last=False)
+    return mesh
+
+
+def _build_mesh(layout: Layout, refinement: int) -> RegionMesh:
     r = graded_points(layout.r_breaks_m, layout.r_cell_m, layout.r_min_cells, layout.max_cell_m, refinement)
     z = graded_points(layout.z_breaks_m, layout.z_cell_m, layout.z_min_cells, layout.max_cell_m, refinement)
     elements = (len(r) - 1) * (len(z) - 1)

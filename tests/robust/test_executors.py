@@ -1,0 +1,78 @@
+"""Threads and memory of the batches: a Dask task runs its batch on one numba thread whatever its
+worker's environment says, and the local cluster's workers start single-threaded and with
+glibc's own malloc trimming (not Dask's)."""
+
+from __future__ import annotations
+
+import os
+import threading
+from pathlib import Path
+
+import numba
+import numpy as np
+import pytest
+
+from mrdamper.robust.batch import evaluate_batch, nominal, nominal_overrides
+from mrdamper.robust.document import load_study, study_path
+from mrdamper.robust.executors import (
+    DROPPED_DASK_SETTING,
+    SINGLE_THREADED,
+    evaluate_on_worker,
+    local_cluster,
+)
+from mrdamper.robust.study import batches, draw_inputs
+
+
+def _first_task(root: Path):  # noqa: ANN202 - a BatchTask
+    key = str(root.resolve())
+    base = nominal(key, None)
+    study = load_study(study_path(base.project.root), base.project.model).with_plan(samples=40)
+    _, _, inputs = draw_inputs(study, nominal_overrides(base, study.paths))
+    return batches(key, None, study, inputs)[0]
+
+
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="numba has one thread here anyway")
+def test_a_task_runs_its_batch_on_one_numba_thread_and_gives_the_serial_arrays(linear_project: Path) -> None:
+    task = _first_task(linear_project)
+    seen: dict[str, object] = {}
+
+    def worker_thread() -> None:  # numba's thread count belongs to the calling thread
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)  # a `dask worker` with numba's default
+        seen["before"] = numba.get_num_threads()
+        seen["result"] = evaluate_on_worker(task)
+        seen["after"] = numba.get_num_threads()
+
+    thread = threading.Thread(target=worker_thread)
+    thread.start()
+    thread.join()
+    assert seen["before"] == numba.config.NUMBA_NUM_THREADS and seen["after"] == 1
+    serial = evaluate_batch(task)
+    result = seen["result"]
+    assert result.start == serial.start and result.messages == serial.messages
+    for name in ("statuses", "values", "margins"):
+        assert np.array_equal(getattr(result, name), getattr(serial, name), equal_nan=True), name
+
+
+def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_malloc_trim(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    distributed = pytest.importorskip("distributed")
+    import dask  # noqa: PLC0415
+
+    monkeypatch.delenv("MALLOC_TRIM_THRESHOLD_", raising=False)
+    assert dask.config.get(DROPPED_DASK_SETTING) is not None  # Dask's default, which a worker would get
+
+    def environment() -> dict[str, object]:
+        import os  # noqa: PLC0415 - runs in the worker
+
+        import numba  # noqa: PLC0415
+
+        names = (*SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_")
+        return {"numba": numba.get_num_threads(), **{k: os.environ.get(k) for k in names}}
+
+    with local_cluster(2) as cluster, distributed.Client(cluster) as client:
+        seen = client.run(environment)
+    assert len(seen) == 2
+    for found in seen.values():
+        assert found == {"numba": 1, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
+    assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
+    assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
