@@ -101,8 +101,10 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     import dask  # noqa: PLC0415 - installed with distributed
 
     count = workers or os.cpu_count() or 1
+    # ":0": the scheduler's HTTP server (which runs even without a dashboard) on a free port, so
+    # that two studies, or a study and a test, can run on one machine (None means port 8787)
     with dask.config.set({DROPPED_DASK_SETTING: None}), distributed.LocalCluster(
-            n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=logging.ERROR,
+            n_workers=count, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR,
             env=SINGLE_THREADED) as cluster:
         yield cluster
 

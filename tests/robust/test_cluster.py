@@ -38,8 +38,10 @@ def dask_cluster(tmp_path: Path) -> Iterator[str]:
     """``dask scheduler`` and ``dask worker`` (two processes) on localhost; yields the address."""
     file = tmp_path / "scheduler.json"
     logs = (tmp_path / "scheduler.log").open("w"), (tmp_path / "worker.log").open("w")
+    # --dashboard-address :0: the scheduler's HTTP server runs even with --no-dashboard, on 8787 by default
     scheduler = subprocess.Popen([str(DASK), "scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
-                                  "--scheduler-file", str(file)], stdout=logs[0], stderr=subprocess.STDOUT)
+                                  "--dashboard-address", ":0", "--scheduler-file", str(file)],
+                                 stdout=logs[0], stderr=subprocess.STDOUT)
     worker = None
     try:
         deadline = time.monotonic() + STARTUP_S
@@ -74,7 +76,7 @@ def test_a_worker_killed_mid_study_is_replaced_and_every_sample_counted_once(lin
     text = (linear_project / "robustness" / "default.yaml").read_text().replace("batch: 500", "batch: 2")
     (linear_project / "robustness" / "default.yaml").write_text(text)
     serial = run_study(linear_project, "slow", samples=40, scheduler="serial")  # PAR-LINE sleeps 50 ms
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0",
                                   silence_logs=50) as cluster, distributed.Client(cluster) as client:
         before = set(client.run(os.getpid).values())
         killed: list[int] = []
