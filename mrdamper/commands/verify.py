@@ -8,11 +8,6 @@ from pathlib import Path
 
 from mrdamper.commands import Command, add_project_arguments
 from mrdamper.errors import UsageError
-from mrdamper.export import terminal, traceability
-from mrdamper.export.report_set import update_baseline, write_all
-from mrdamper.export.site.build import SITE_FOLDER
-from mrdamper.verify.baseline import load_baseline, regressions
-from mrdamper.verify.run import verify
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -35,6 +30,13 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
+    # the verification and export stack (pint, numpy, the solvers) only when a run is asked for
+    from mrdamper.export import terminal, traceability  # noqa: PLC0415
+    from mrdamper.export.report_set import update_baseline, write_all  # noqa: PLC0415
+    from mrdamper.export.site.build import SITE_FOLDER  # noqa: PLC0415
+    from mrdamper.verify.baseline import load_baseline, regressions  # noqa: PLC0415
+    from mrdamper.verify.run import verify  # noqa: PLC0415
+
     if args.fail_on == "regression" and args.baseline is None:
         raise UsageError("--fail-on regression needs --baseline: a regression is judged against one")
     baseline = load_baseline(args.baseline) if args.baseline else None
