@@ -41,10 +41,10 @@ def design_targets(read: ModelValue) -> tuple[tuple[float, float], float]:
     values: the forces whose damping F / v gives the design corner the model's damping-ratio
     limits as c / c_crit (the reading PAR-REALISED-DAMPING checks, REQ-SYS-003/004)."""
     v = {name: read(path, unit) for name, (path, unit) in TARGET_VALUES.items()}
-    stiffness = spring.spring_rate(v["ride_frequency"], v["corner_mass"], v["motion_ratio"])  # (4.3)
-    forces = tuple(spring.damping_force_for_ratio(v[ratio], v["velocity"], stiffness, v["corner_mass"])
-                   for ratio in ("ratio_min", "ratio_max"))
-    return (forces[0], forces[1]), v["velocity"]
+    forces = spring.realised_force_range(v["velocity"], ride_frequency_hz=v["ride_frequency"],
+                                         mass_kg=v["corner_mass"], motion_ratio=v["motion_ratio"],
+                                         damping_ratios=(v["ratio_min"], v["ratio_max"]))
+    return forces, v["velocity"]
 
 
 def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) -> dict[str, float]:

@@ -349,8 +349,7 @@ def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, ch
         row = 0 if k < n_steps else 2
         if ck != 0:
             state[0], state[1], state[2], state[3], state[4], state[5], state[6] = zs, vs, zu, vu, s0, s1, s2
-            # kind + 0 is a plain int: one compiled controller serves every damper kind
-            uc, v, demand, current, inc, total, status = control(ck, cp, kind + 0, dp, state, ref[k], k * dt,
+            uc, v, demand, current, inc, total, status = control(ck, cp, kind, dp, state, ref[k], k * dt,
                                                                  (k - 1) * dt, pid)
         a1, b1, f, c1, e1, g1 = car_rates(car, kind, dp, zs, vs, zu, vu, s0, s1, s2, rr[row, col], rrd[row, col], uc, v)
         if wait == 0:

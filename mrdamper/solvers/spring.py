@@ -140,12 +140,19 @@ def damping_force_for_ratio(ratio: float, velocity_m_per_s: float, stiffness_n_p
     return ratio * critical_damping(stiffness_n_per_m, mass_kg) * velocity_m_per_s
 
 
-def realised_force_range(velocity_m_per_s: float) -> tuple[float, float]:
-    """(off-state minimum, on-state minimum) force in N at the velocity (m/s) that give the
-    section 4.3 corner the damping ratios 0.25 and 0.65 as c / c_crit (see
-    :func:`damping_force_for_ratio`)."""
-    k = spring_rate(RIDE_FREQUENCY_HZ, SPRUNG_MASS_KG, MOTION_RATIO)  # (4.3)
-    low, high = DAMPING_RATIOS
-    return (damping_force_for_ratio(low, velocity_m_per_s, k, SPRUNG_MASS_KG),
-            damping_force_for_ratio(high, velocity_m_per_s, k, SPRUNG_MASS_KG))
-
+def realised_force_range(
+    velocity_m_per_s: float,
+    *,
+    ride_frequency_hz: float = RIDE_FREQUENCY_HZ,
+    mass_kg: float = SPRUNG_MASS_KG,
+    motion_ratio: float = MOTION_RATIO,
+    damping_ratios: tuple[float, float] = DAMPING_RATIOS,
+) -> tuple[float, float]:
+    """(off-state minimum, on-state minimum) force in N at the velocity (m/s) that give a corner
+    of ``mass_kg`` (kg) on the spring of its ride frequency (Hz, (4.3)) the damping ratios
+    ``damping_ratios`` as c / c_crit (see :func:`damping_force_for_ratio`); by default the
+    section 4.3 corner and the ratios 0.25 and 0.65."""
+    k = spring_rate(ride_frequency_hz, mass_kg, motion_ratio)  # (4.3)
+    low, high = damping_ratios
+    return (damping_force_for_ratio(low, velocity_m_per_s, k, mass_kg),
+            damping_force_for_ratio(high, velocity_m_per_s, k, mass_kg))
