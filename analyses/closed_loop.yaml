@@ -1,8 +1,9 @@
-# Closed-loop cases (thesis chapters 5-6): the Bouc-Wen quarter car with a controller.
-# pid: the thesis's ideal force actuator; skyhook-onoff: the realizable MR controller
-# (current 0-2 A, dissipative forces only, 5 ms damper lag), judged against the same MR
-# suspension left uncontrolled (SemiActiveBenefit). The designed PID gains and the
-# designed damper's on-state force are bound by the constraint block's defaults.
+# Closed-loop cases (thesis chapters 5-6). pid: the thesis's ideal force actuator on the Bouc-Wen
+# quarter car (Table 2.4 damper). skyhook: the realizable controller, clipped continuous skyhook
+# through the inverse model of the damper designed in chapter 4 (its force law from the design,
+# PAR-DESIGNED-DAMPER; current 0-2 A, dissipative forces only, 5 ms lag), judged against the same
+# suspension left uncontrolled at 0 A (SemiActiveBenefit). The designed PID gains, the designed
+# damper's force law and its on-state force are bound by the constraint blocks' defaults.
 defaults:
   type: ClosedLoopResponse
   constants: {duration: 10 s, dt: 1 ms}
@@ -13,9 +14,9 @@ analyses:
     constants: {controller: pid}
     verifies: [REQ-SYS-013, REQ-SYS-019]
   - id: AN-SKY-STEP
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the 75 mm step
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the 75 mm step
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.Step}
     verifies: [REQ-CMP-010, REQ-CMP-030]
   - id: AN-PID-SINE
@@ -24,9 +25,9 @@ analyses:
     bindings: {road: Road.Sine}
     verifies: [REQ-SYS-014]
   - id: AN-SKY-SINE
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the 75 mm, 20.8 rad/s sine
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the 75 mm, 20.8 rad/s sine
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.Sine}
     verifies: [REQ-CMP-011, REQ-CMP-031]
   - id: AN-PID-WHITE
@@ -35,9 +36,9 @@ analyses:
     bindings: {road: Road.WhiteNoise}
     verifies: [REQ-SYS-015]
   - id: AN-SKY-WHITE
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the white-noise road
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the white-noise road
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.WhiteNoise}
     verifies: [REQ-CMP-012, REQ-CMP-032]
   - id: AN-PID-UNIFORM
@@ -46,9 +47,9 @@ analyses:
     bindings: {road: Road.Uniform}
     verifies: [REQ-SYS-016]
   - id: AN-SKY-UNIFORM
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the uniform random road
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the uniform random road
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.Uniform}
     verifies: [REQ-CMP-013, REQ-CMP-033]
   - id: AN-PID-MIXED
@@ -57,9 +58,9 @@ analyses:
     bindings: {road: Road.Mixed}
     verifies: [REQ-SYS-017]
   - id: AN-SKY-MIXED
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the mixed sine and uniform road
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the mixed sine and uniform road
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.Mixed}
     verifies: [REQ-CMP-014, REQ-CMP-034]
   - id: AN-PID-ISO
@@ -68,8 +69,8 @@ analyses:
     bindings: {road: Road.Iso8608}
     verifies: [REQ-SYS-018]
   - id: AN-SKY-ISO
-    name: on-off skyhook through the MR damper against the uncontrolled MR suspension on the ISO 8608 class C road
+    name: clipped skyhook through the designed damper against the uncontrolled suspension on the ISO 8608 class C road
     type: SemiActiveBenefit
-    constants: {controller: skyhook-onoff}
+    constants: {controller: skyhook}
     bindings: {road: Road.Iso8608}
     verifies: [REQ-CMP-015, REQ-CMP-035]

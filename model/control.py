@@ -2,14 +2,17 @@
 
 The plant is the nonlinear Bouc-Wen quarter car; the PID is designed on its analytic
 linearization and then simulated on the nonlinear model, as an ideal force actuator (the
-thesis's setting) and through the realizable MR damper (current 0-2 A, dissipative only).
+thesis's setting). The realizable controllers (``SemiActiveBenefit``: current 0-2 A,
+dissipative only) drive the damper designed in chapter 4, not the identified Bouc-Wen damper
+of Table 2.4: its force law comes from the design (PAR-DESIGNED-DAMPER, model/realised.py), so
+their verdicts answer for the geometry, the fluid and the coil.
 """
 
 from __future__ import annotations
 
 import math
 
-from mrdamper.solvers import control_study, linearize, metrics, pid, semi_active
+from mrdamper.solvers import control_study, dampers, linearize, metrics, pid, semi_active
 from mrdamper.solvers.quarter_car import QuarterCarParams
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage, Outcome
 
@@ -86,19 +89,32 @@ def _closed_loop(road: dict[str, float | str], damper: dict[str, float | str], c
     return Outcome(values=values, series=series, measures={"peak_force": "actuator_force_N"})
 
 
+# the designed damper's force law (PAR-DESIGNED-DAMPER, model/realised.py): what the realizable cases simulate
+DESIGNED_DAMPER_INPUTS = {"viscous_damping": "N*s/m", "field_force_half": "N", "field_force_full": "N",
+                          "law_current": "A", "pre_yield_velocity": "m/s"}
+DESIGNED_DAMPER_BINDINGS = {"viscous_damping": "PAR-DESIGNED-DAMPER.viscous_damping",
+                            "field_force_half": "PAR-DESIGNED-DAMPER.field_force_half",
+                            "field_force_full": "PAR-DESIGNED-DAMPER.field_force_full",
+                            "law_current": "MRDamper.Electromagnet.Coil.max_current",
+                            "pre_yield_velocity": "MRDamper.pre_yield_velocity"}
 REALIZABLE = tuple(c for c in semi_active.CONTROLLER_NAMES if c not in ("none", "pid", "lqr"))
 BENEFIT_OUTPUTS = {"comfort_gain_pct": "percent", "road_holding_gain_pct": "percent", "peak_current": "A",
-                   "weighted_rms_accel": "m/s^2", "rms_tire_load": "N"}
+                   "weighted_rms_accel": "m/s^2", "rms_tire_load": "N", "resonance_share": ""}
 
 
 def _rms_tire_load(response: object, tire_stiffness: float) -> float:
     return metrics.rms(tire_stiffness * response.tire_deflection)  # type: ignore[attr-defined]
 
 
-def _semi_active_benefit(road: dict[str, float | str], damper: dict[str, float | str], controller: str,
-                         duration: float, dt: float, max_force: float, **car: float) -> Outcome:
+def _semi_active_benefit(road: dict[str, float | str], controller: str, duration: float, dt: float, max_force: float,
+                         viscous_damping: float, field_force_half: float, field_force_full: float,
+                         law_current: float, pre_yield_velocity: float, **car: float) -> Outcome:
     settings = _split_settings(car)
-    common = {"car": quarter_car(**car), "damper": make_damper(damper), "duration_s": duration, "dt_s": dt,
+    # the law's forces are the coil's at law_current; the driver commands volts_per_amp V per A of it
+    damper = dampers.designed_damper(viscous_damping, field_force_half, field_force_full,
+                                     law_current * settings["volts_per_amp"],
+                                     pre_yield_velocity_m_per_s=pre_yield_velocity)
+    common = {"car": quarter_car(**car), "damper": damper, "duration_s": duration, "dt_s": dt,
               "road": make_road(road), "max_force_n": max_force, **settings}
     row, response = control_study.run_one(str(road["kind"]), controller, **common)
     _, uncontrolled = control_study.run_one(str(road["kind"]), "none", **common)
@@ -108,7 +124,11 @@ def _semi_active_benefit(road: dict[str, float | str], damper: dict[str, float |
               "road_holding_gain_pct": metrics.improvement_pct(
                   _rms_tire_load(uncontrolled, car["tire_stiffness"]), tire_load),
               "peak_current": row.peak_current_A, "weighted_rms_accel": row.weighted_rms_accel_ms2,
-              "rms_tire_load": tire_load}
+              "rms_tire_load": tire_load,
+              # above sqrt(2) f_body more damping transmits more: a dissipative force gains comfort only below
+              "resonance_share": metrics.weighted_band_share(uncontrolled.t, uncontrolled.sprung_accel,
+                                                             math.sqrt(2.0 * car["spring_stiffness"] / car["sprung_mass"])
+                                                             / (2.0 * math.pi))}
     series = {"t": response.t, "sprung_accel_m_s2": response.sprung_accel,
               "uncontrolled_sprung_accel_m_s2": uncontrolled.sprung_accel,
               "tire_load_N": car["tire_stiffness"] * response.tire_deflection,
@@ -131,15 +151,16 @@ def constraints() -> list[ConstraintBlock]:
                    equation="(2.5)-(2.8) with Uc from the controller, nonlinear Bouc-Wen (2.13)-(2.16)"),
         constraint("SemiActiveBenefit", _semi_active_benefit,
                    name="Realizable MR controller against the uncontrolled MR suspension",
-                   inputs={"road": block_input("road"), "damper": block_input("damper"),
-                           "controller": text_input("controller", REALIZABLE), **SIMULATION, "max_force": "N",
-                           **SETTING_INPUTS, **CAR_INPUTS},
+                   inputs={"road": block_input("road"), "controller": text_input("controller", REALIZABLE),
+                           **SIMULATION, "max_force": "N", **DESIGNED_DAMPER_INPUTS, **SETTING_INPUTS,
+                           **CAR_INPUTS},
                    outputs=BENEFIT_OUTPUTS,
-                   defaults={**CAR_BINDINGS, **SETTING_BINDINGS, "damper": MR_DAMPER,
+                   defaults={**CAR_BINDINGS, **SETTING_BINDINGS, **DESIGNED_DAMPER_BINDINGS,
                              "max_force": "PAR-FORCE-SAT-ON.force"},
                    requires=("dt < duration",),
                    equation="gain = 100 (1 - J_controlled / J_uncontrolled), J = ISO 2631-1 Wk RMS of the body "
-                            "acceleration or RMS dynamic tire load kt (zu - r)"),
+                            "acceleration or RMS dynamic tire load kt (zu - r); resonance share: the uncontrolled "
+                            "Wk-weighted body acceleration's power below sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi"),
         constraint("ClosedLoopStepResponse", _closed_loop, name="Closed-loop step response",
                    inputs=CLOSED_LOOP_INPUTS, outputs={**CLOSED_LOOP_OUTPUTS, "settling_time": "s"},
                    defaults={**CLOSED_LOOP_DEFAULTS, "road": "Road.Step"}, requires=("dt < duration",),

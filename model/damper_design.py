@@ -94,10 +94,13 @@ def geometry_of(piston_radius: float, core_radius: float, pole_length: float, ga
 MAGNETICS = ("reluctance", "fem")  # the B-H network (fast, default) or the axisymmetric field solution
 
 
-def _saturated_force(piston_radius: float, core_radius: float, pole_length: float, gap: float,
+def saturated_force(piston_radius: float, core_radius: float, pole_length: float, gap: float,
                      cylinder_thickness: float, coil_width: float, turns: float, rod_radius: float,
                      viscosity: float, yield_scale: float, current: float, velocity: float,
                      saturation: float, magnetics: str) -> dict[str, float]:
+    """Total force (N) at a current (A) and velocity (m/s), gap flux density and largest steel flux
+    density (T), and the number of steel links above ``saturation`` (T), by the B-H network or
+    the FEM (``magnetics``); lengths in m, viscosity in Pa s."""
     geometry = geometry_of(piston_radius, core_radius, pole_length, gap, cylinder_thickness, coil_width, turns,
                            rod_radius)
     fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
@@ -171,7 +174,7 @@ def constraints() -> list[ConstraintBlock]:
                    equation="F_tau = [2.07 + 12 Q eta / (12 Q eta + 0.4 w g^2 tau_y)] tau_y L A_p / g  (4.30)"),
         constraint("TotalForce", _total, name="Total damping force", inputs={"viscous": "N", "field": "N"},
                    outputs={"force": "N"}, equation="F_mr = F_eta + F_tau  (4.31)"),
-        constraint("SaturatedDamperForce", _saturated_force, name="Damper force with B-H saturation",
+        constraint("SaturatedDamperForce", saturated_force, name="Damper force with B-H saturation",
                    inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
                            "current": "A", "velocity": "m/s", "saturation": "T",
                            "magnetics": text_input("magnetics", MAGNETICS)},

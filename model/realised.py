@@ -2,8 +2,9 @@
 
 The sizing chain (model/sizing.py) turns the damping-ratio limits into required forces; these
 blocks go the other way and measure the design: the damping ratios its off- and on-state
-forces give the quarter-car corner, and the coil current it needs to reach the required
-on-state force. Requirements on these values can fail when the geometry, the fluid or the
+forces give the quarter-car corner, the coil current it needs to reach the required
+on-state force, and the force law of the designed damper that the closed-loop cases simulate
+(``DesignedDamperLaw``: viscous damping and field force at half and full current). Requirements on these values can fail when the geometry, the fluid or the
 car change.
 """
 
@@ -13,8 +14,8 @@ from mrdamper.solvers import spring, valve
 from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage
 
-from .blocks import constraint, use
-from .damper_design import GEOMETRY, GEOMETRY_UNITS, geometry_of
+from .blocks import constraint, text_input, use
+from .damper_design import GEOMETRY, GEOMETRY_UNITS, MAGNETICS, geometry_of, saturated_force
 
 
 def _realised_damping(force_off: float, force_on: float, velocity: float, stiffness: float,
@@ -35,8 +36,16 @@ def _current_for_force(required_force: float, velocity: float, viscosity: float,
     return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid)}
 
 
+def _designed_damper_law(velocity: float, current: float, **design: float | str) -> dict[str, float]:
+    # (4.29) is linear in the flow rate: c = F_eta / v exactly; F_tau at half and full current, same magnetics
+    half = saturated_force(**design, current=current / 2.0, velocity=velocity)["force"]
+    full = saturated_force(**design, current=current, velocity=velocity)["force"]
+    off = saturated_force(**design, current=0.0, velocity=velocity)["force"]
+    return {"viscous_damping": off / velocity, "field_force_half": half - off, "field_force_full": full - off}
+
+
 def constraints() -> list[ConstraintBlock]:
-    """The realised damping ratios and the current the required force takes."""
+    """The realised damping ratios, the current the required force takes and the designed damper's force law."""
     return [
         constraint("RealisedDamping", _realised_damping, name="Damping ratios the damper realises",
                    inputs={"force_off": "N", "force_on": "N", "velocity": "m/s", "stiffness": "N/m",
@@ -48,11 +57,19 @@ def constraints() -> list[ConstraintBlock]:
                            "rod_radius": "m", **GEOMETRY_UNITS, "turns": ""},
                    outputs={"current": "A"},
                    equation="smallest I with F_total(I, v) >= F_required, B-H circuit (4.11)-(4.31)"),
+        constraint("DesignedDamperLaw", _designed_damper_law, name="Force law of the designed damper",
+                   inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
+                           "current": "A", "velocity": "m/s", "saturation": "T",
+                           "magnetics": text_input("magnetics", MAGNETICS)},
+                   outputs={"viscous_damping": "N*s/m", "field_force_half": "N", "field_force_full": "N"},
+                   equation="F = c xdot + F_tau(I) tanh(xdot / w): c = F(0 A, v) / v (4.29); "
+                            "F_tau(I) = F(I, v) - F(0 A, v) at I/2 and I (4.30)-(4.31)"),
     ]
 
 
 def usages() -> list[ConstraintUsage]:
-    """The realised damping of the design corner and the current for the on-state force."""
+    """The realised damping of the design corner, the current for the on-state force and the
+    designed damper's force law."""
     return [
         use("PAR-REALISED-DAMPING", "RealisedDamping", "MRDamper", name="realised damping ratios",
             force_off="PAR-FORCE-OFF.force", force_on="PAR-FORCE-SAT-ON.force", velocity="MRDamper.design_velocity",
@@ -63,4 +80,10 @@ def usages() -> list[ConstraintUsage]:
             velocity="MRDamper.design_velocity", viscosity="MRDamper.Fluid.viscosity",
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
             turns="MRDamper.Electromagnet.Coil.turns", **GEOMETRY),
+        use("PAR-DESIGNED-DAMPER", "DesignedDamperLaw", "MRDamper", name="force law of the designed damper",
+            turns="MRDamper.Electromagnet.Coil.turns", rod_radius="MRDamper.Geometry.Piston.rod_radius",
+            viscosity="MRDamper.Fluid.viscosity", yield_scale="MRDamper.Fluid.yield_scale",
+            current="MRDamper.Electromagnet.Coil.max_current", velocity="MRDamper.design_velocity",
+            saturation="MRDamper.Electromagnet.Core.saturation_flux_density",
+            magnetics="MRDamper.Electromagnet.magnetics", **GEOMETRY),
     ]

@@ -97,7 +97,10 @@ def blocks() -> list[Block]:
         _block("MRDamper", "MR damper", "Monotube magnetorheological damper, thesis chapter 4.",
                {"electromagnet": "MRDamper.Electromagnet", "fluid": "MRDamper.Fluid",
                 "geometry": "MRDamper.Geometry", "motion": "MRDamper.MotionModule"},
-               [value("design_velocity", "m/s", 0.5, "piston velocity for the force range, thesis 4.4")]),
+               [value("design_velocity", "m/s", 0.5, "piston velocity for the force range, thesis 4.4"),
+                value("pre_yield_velocity", "m/s", 0.02, "velocity w of the pre-yield region of the damper's force "
+                      "law F_tau tanh(xdot / w) (the bi-viscous model's pre-yield region, Stanway et al. 1996; "
+                      "Wereley et al. 1998): pre-yield damping F_tau / w", domain="positive")]),
         _block("MRDamper.Electromagnet", "Electromagnet", "Coil around a steel core driving flux across the gap.",
                {"coil": "MRDamper.Electromagnet.Coil", "core": "MRDamper.Electromagnet.Core"},
                [ValueProperty(name="magnetics", default="reluctance", choices=("reluctance", "fem"),

@@ -1,4 +1,5 @@
-"""MR damper force models of thesis section 2.4, plus Spencer's modified Bouc-Wen.
+"""MR damper force models of thesis section 2.4, plus Spencer's modified Bouc-Wen and the
+designed damper of chapter 4 as a force law (:class:`DesignedDamper`).
 
 Every model maps the damper's relative displacement x = zs - zu (m), relative velocity
 xdot = vs - vu (m/s) and a command v (volts; ignored by passive and Bingham) to a force
@@ -35,7 +36,7 @@ from mrdamper.solvers.parameters import (
     declared_fields,
 )
 
-KIND_PASSIVE, KIND_BINGHAM, KIND_DAHL, KIND_BOUC_WEN, KIND_SPENCER = 0, 1, 2, 3, 4
+KIND_PASSIVE, KIND_BINGHAM, KIND_DAHL, KIND_BOUC_WEN, KIND_SPENCER, KIND_DESIGNED = 0, 1, 2, 3, 4, 5
 
 
 class _Damper:
@@ -243,7 +244,74 @@ class SpencerDamper(_Damper):
         return np.array([0.0, 0.0, self.initial_filter_v])
 
 
-Damper = PassiveDamper | BinghamDamper | DahlDamper | BoucWenDamper | SpencerDamper
+@dataclass(frozen=True, kw_only=True)
+class DesignedDamper(_Damper):
+    """The designed MR damper of chapter 4 as a force law in the loop (beyond the thesis, whose
+    chapters 5-6 simulate the identified Bouc-Wen damper of Table 2.4 instead):
+
+    F = c xdot + F_tau(u) tanh(xdot / w),   F_tau(u) = f1 u + f2 u^2,   du/dt = -eta (u - v)
+
+    the Bingham-plastic reading of (4.29)-(4.31): c is the viscous force (4.29) per unit
+    velocity (exact: (4.29) is linear in the flow rate) and F_tau(u) the field force (4.30) as
+    a quadratic in the driver's command u (V) through the design's forces at 0, half and full
+    current, taken at the design velocity (the coefficient of (4.30) moves between 2.07 and
+    3.07 with the flow, which this form leaves out). tanh(xdot / w) is the pre-yield region
+    of the bi-viscous model (Stanway, Sproston & El-Wahed 1996; Wereley, Pang & Kamath 1998):
+    below |xdot| ~ w the fluid has not yielded and the force rises with slope F_tau / w.
+    u is the coil's command filtered by the damper's response lag 1 / eta (the field builds
+    up through the coil's inductance and the fluid's response, section 2.3: below 5 ms).
+    Fields: c N s/m, f1 N/V, f2 N/V^2, w m/s, eta 1/s, v V, u(0) V.
+    """
+
+    viscous_damping_ns_per_m: float = declare(
+        2000.0, unit="N*s/m", domain="non-negative", doc="viscous damping c: the viscous force (4.29) per velocity"
+    )
+    field_force_per_volt_n_per_v: float = declare(
+        400.0, unit="N/V", domain="real", doc="field force (4.30) per command volt f1 (linear term)"
+    )
+    field_force_per_volt2_n_per_v2: float = declare(
+        0.0, unit="N/V**2", domain="real", doc="field force (4.30) per command volt squared f2 (saturation)"
+    )
+    pre_yield_velocity_m_per_s: float = declare(
+        0.02, unit="m/s", domain="positive", doc="velocity w of the pre-yield region, F_tau tanh(xdot / w)"
+    )
+    eta_per_s: float = declare(200.0, unit="1/s", domain="positive", doc="response rate eta: du/dt = -eta (u - v)")
+    voltage_v: float = declare(0.0, unit="V", domain="non-negative", doc="applied command v")
+    initial_filter_v: float = declare(0.0, unit="V", domain="non-negative", doc="filter state u at t = 0")
+    kind = KIND_DESIGNED
+    internal_names = ("filter_u",)
+    recommended_dt_s = 5e-4
+    command_input = "filter"
+    filter_index = 0
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+    def field_force_n(self, command_v: float | np.ndarray) -> float | np.ndarray:
+        """F_tau(u) in N at the command u (V)."""
+        return self.field_force_per_volt_n_per_v * command_v + self.field_force_per_volt2_n_per_v2 * command_v**2
+
+    def initial_internal(self) -> np.ndarray:
+        """[u] at t = 0 (V)."""
+        return np.array([self.initial_filter_v])
+
+
+def designed_damper(
+    viscous_damping_ns_per_m: float, field_half_n: float, field_full_n: float, max_command_v: float, **values: float
+) -> DesignedDamper:
+    """The :class:`DesignedDamper` whose field force passes through ``field_half_n`` at half
+    and ``field_full_n`` at the full command ``max_command_v`` (V), and 0 at 0 V (N):
+    f1 = (4 F_half - F_full) / u_max, f2 = 2 (F_full - 2 F_half) / u_max^2. ``values``: the
+    other fields (pre-yield velocity, eta, commands)."""
+    if not np.isfinite(max_command_v) or max_command_v <= 0.0:
+        raise ParameterError(f"must be a positive command, got {max_command_v!r}", element="max_command_v")
+    u = max_command_v
+    return DesignedDamper(viscous_damping_ns_per_m=viscous_damping_ns_per_m,
+                          field_force_per_volt_n_per_v=(4.0 * field_half_n - field_full_n) / u,
+                          field_force_per_volt2_n_per_v2=2.0 * (field_full_n - 2.0 * field_half_n) / u**2, **values)
+
+
+Damper = PassiveDamper | BinghamDamper | DahlDamper | BoucWenDamper | SpencerDamper | DesignedDamper
 
 # The registry of damper models: kind name -> parameter class.
 DAMPER_KINDS: dict[str, type[_Damper]] = {
@@ -252,6 +320,7 @@ DAMPER_KINDS: dict[str, type[_Damper]] = {
     "dahl": DahlDamper,
     "bouc-wen": BoucWenDamper,
     "spencer": SpencerDamper,
+    "designed": DesignedDamper,
 }
 
 
@@ -396,4 +465,7 @@ def damper_force(
         c1 = d.c1a_ns_per_m + d.c1b_ns_per_m_v * u
         ydot = (alpha * z + c0 * xd + d.k0_n_per_m * (x - yy)) / (c0 + c1)
         return c1 * ydot + d.k1_n_per_m * (x - d.x0_m)
+    if isinstance(damper, DesignedDamper):
+        return damper.viscous_damping_ns_per_m * xd + damper.field_force_n(s[0]) * np.tanh(
+            xd / damper.pre_yield_velocity_m_per_s)
     raise ParameterError(f"not a damper model: {type(damper).__name__}", element="damper")

@@ -113,6 +113,8 @@ def damper_rates(kind, dp, xr, xd, v, s0, s1, s2):  # noqa: ANN001, ANN201, PLR0
         off, slope = bouc_wen_parts(dp, xr, xd, s0)
         dy = hysteresis_rate(s0, xd, dp[2], dp[3], dp[4], dp[5])  # (2.13), beta*xdot
         return off + slope * s1, dy, -dp[10] * (s1 - v), 0.0  # du/dt = -eta (u - v)
+    if kind == 5:  # the designed damper: c xdot + (f1 u + f2 u^2) tanh(xdot / w); s0 = u
+        return dp[0] * xd + (dp[1] * s0 + dp[2] * s0 * s0) * math.tanh(xd / dp[3]), -dp[4] * (s0 - v), 0.0, 0.0
     # Spencer et al. (1997) modified Bouc-Wen; s0 = y, s1 = z, s2 = u
     p0, p1, d0, d1 = spencer_parts(dp, xr, xd, s0, s1)
     ydot = (p0 + p1 * s2) / (d0 + d1 * s2)
@@ -126,7 +128,7 @@ def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR09
     """The damper force as a function of its command at the present state:
     F(u) = (n0 + n1 u + n2 u^2) / (d0 + d1 u), returned as (n0, n1, n2, d0, d1).
 
-    u is the filter state (Bouc-Wen, Spencer) or the direct command (Dahl); the models
+    u is the filter state (Bouc-Wen, Spencer, designed) or the direct command (Dahl); the models
     without a command give n1 = n2 = d1 = 0. Spencer's F = c1 ydot + k1 (x - x0) is
     multiplied out over D = c0 + c1, so F is rational in u (not affine).
     """
@@ -135,6 +137,9 @@ def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR09
     if kind == 3:  # Bouc-Wen (2.14)-(2.16): affine in u
         off, slope = bouc_wen_parts(dp, xr, xd, s0)
         return off, slope, 0.0, 1.0, 0.0
+    if kind == 5:  # the designed damper: quadratic in u
+        th = math.tanh(xd / dp[3])
+        return dp[0] * xd, dp[1] * th, dp[2] * th, 1.0, 0.0
     if kind == 4:
         p0, p1, d0, d1 = spencer_parts(dp, xr, xd, s0, s1)
         kx = dp[5] * (xr - dp[6])

@@ -76,14 +76,16 @@ CONTROLLER_NAMES = ("none", "pid", "pid-mr", "skyhook", "skyhook-onoff", "ground
 
 
 
-MR_DAMPERS = (dampers.BoucWenDamper, dampers.SpencerDamper)  # the models with a command filter u
+MR_DAMPERS = (dampers.BoucWenDamper, dampers.SpencerDamper, dampers.DesignedDamper)  # the models with a filter u
 
 
-def realizable_damper(damper: dampers.BoucWenDamper | dampers.SpencerDamper,
-                      lag_s: float = DEFAULT_LAG_S) -> dampers.BoucWenDamper | dampers.SpencerDamper:
+MrDamper = dampers.BoucWenDamper | dampers.SpencerDamper | dampers.DesignedDamper
+
+
+def realizable_damper(damper: MrDamper, lag_s: float = DEFAULT_LAG_S) -> MrDamper:
     """The plant damper with the response lag: eta = 1 / lag (1/s), filter starting at 0 V."""
     if not isinstance(damper, MR_DAMPERS):
-        raise ParameterError("semi-active control needs an MR damper model with a command (bouc-wen or spencer)",
+        raise ParameterError("semi-active control needs an MR damper model with a command (bouc-wen, spencer or designed)",
                              element=type(damper).__name__)
     if not np.isfinite(lag_s) or lag_s <= 0.0:
         raise ParameterError(f"must be positive, got {lag_s!r}", element="lag_s")

@@ -46,7 +46,7 @@ def test_every_leaf_requirement_has_a_criterion_and_a_verifier_and_every_require
 # over the uncontrolled MR suspension (< 5 % on every road); the failures reach the system
 # requirements they refine and the stakeholder need. (REQ-SYS-003, the off-state damping ratio
 # c / c_crit, is met since the optimizer reads (4.6)-(4.7) that way too.)
-SHORT_OF_TARGET = {f"REQ-CMP-0{n}" for n in range(10, 16)}
+SHORT_OF_TARGET = {"REQ-CMP-031"}  # road holding on the 3.3 Hz sine under the clipped skyhook
 
 
 def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized):
@@ -54,8 +54,9 @@ def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized
     short = {v.id for v in optimized.verdicts if v.margin is not None and v.margin < 0}  # own criterion missed
     assert not any(s is Status.ERROR for s in status.values())
     assert SHORT_OF_TARGET <= short
-    # besides: road holding (marginal) and the fast magnetics' distance from the field solution
-    assert short - SHORT_OF_TARGET <= {*(f"REQ-CMP-0{n}" for n in range(30, 36)), "REQ-CMP-020"}
+    # besides: the fast magnetics' distance from the field solution
+    assert short - SHORT_OF_TARGET <= {"REQ-CMP-020"}
+    assert not short & {f"REQ-CMP-0{n}" for n in range(10, 16)}  # comfort: every road within its target
     damper = [rid for rid in status if rid.startswith(("REQ-DMP", "REQ-CMP-00"))]
     assert damper and not short & set(damper)  # the damper meets every force, flux and envelope target
     assert status["REQ-STK-002"] is Status.PASS and status["REQ-STK-001"] is Status.FAIL

@@ -80,12 +80,22 @@ def test_a_variant_value_outside_its_envelope_names_the_variant_file_and_line(bu
     assert code == 2 and "outside its envelope" in err and f"{path}:" in err
 
 
-@pytest.mark.parametrize("setting", ["Controller.lag", "Controller.max_current", "Controller.volts_per_amp"])
+@pytest.mark.parametrize("setting", ["Controller.lag", "Controller.max_current", "Controller.skyhook_damping"])
 def test_the_controller_settings_of_the_model_reach_the_realizable_controller(setting):
     base = verify(None, "optimized")
     changed = verify(None, "optimized", overrides={setting: base.evaluation.values[setting].value * 0.5})
     value = "AN-SKY-STEP.weighted_rms_accel"
     assert changed.evaluation.values[value].value != base.evaluation.values[value].value
+
+
+def test_the_driver_mapping_cancels_out_of_the_designed_damper():
+    # the designed damper's law is built per ampere of its coil: volts per amp only relabels the command
+    base = verify(None, "optimized")
+    setting = "Controller.volts_per_amp"
+    changed = verify(None, "optimized", overrides={setting: base.evaluation.values[setting].value * 0.5})
+    for case in ("AN-SKY-STEP", "AN-SKY-ISO"):
+        value = f"{case}.weighted_rms_accel"
+        assert changed.evaluation.values[value].value == pytest.approx(base.evaluation.values[value].value, rel=1e-9)
 
 
 def test_a_damper_model_value_reaches_the_simulation():
@@ -112,3 +122,24 @@ def test_the_optimized_design_takes_its_force_targets_from_the_model_values(buil
     gap = "MRDamper.Geometry.Gap.thickness"
     assert stiffer.evaluation.values[gap].value != base.evaluation.values[gap].value
 
+
+
+def test_the_realizable_cases_simulate_the_designed_damper_at_its_design_forces():
+    values = verify(None, "optimized").evaluation.values
+    law = {name: values[f"PAR-DESIGNED-DAMPER.{name}"].value
+           for name in ("viscous_damping", "field_force_half", "field_force_full")}
+    velocity = values["MRDamper.design_velocity"].value
+    assert law["viscous_damping"] * velocity == pytest.approx(values["PAR-FORCE-OFF.force"].value, rel=1e-9)
+    assert law["viscous_damping"] * velocity + law["field_force_full"] == pytest.approx(
+        values["PAR-FORCE-SAT-ON.force"].value, rel=1e-9)
+    assert 0.5 * law["field_force_full"] < law["field_force_half"] < law["field_force_full"]  # saturating
+
+
+@pytest.mark.parametrize("path", ["MRDamper.Geometry.Gap.thickness", "MRDamper.Fluid.viscosity",
+                                  "MRDamper.pre_yield_velocity"])
+def test_a_design_value_reaches_the_realizable_controller_cases(path):
+    base = verify(None, "optimized")
+    changed = verify(None, "optimized", overrides={path: base.evaluation.values[path].value * 1.1})
+    for case in ("AN-SKY-STEP", "AN-SKY-SINE"):
+        value = f"{case}.weighted_rms_accel"
+        assert changed.evaluation.values[value].value != base.evaluation.values[value].value

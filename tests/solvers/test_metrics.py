@@ -95,3 +95,16 @@ def test_metrics_reject_malformed_series_naming_them() -> None:
     with pytest.raises(ParameterError) as caught:
         metrics.hysteresis_loop(T, T, T, T, period_s=100.0)
     assert caught.value.element == "period_s"
+
+
+def test_the_weighted_band_share_splits_two_tones_by_their_weighted_power():
+    t = np.arange(0.0, 20.0, 1e-3)
+    low, high = 0.8, 6.0  # Hz, whole periods over 20 s
+    accel = np.sin(2 * np.pi * low * t) + 0.5 * np.sin(2 * np.pi * high * t)
+    gain = metrics.wk_gain(np.array([low, high]))
+    power = np.array([1.0, 0.25]) * gain**2
+    expected = power[0] / power.sum()
+    # the filter's start-up transient spreads a little power: a 2 % tolerance on the share
+    assert metrics.weighted_band_share(t, accel, 2.0) == pytest.approx(expected, abs=0.02)
+    assert metrics.weighted_band_share(t, accel, 100.0) == pytest.approx(1.0, abs=1e-4)
+    assert metrics.weighted_band_share(t, accel, 0.1) < 0.02
