@@ -296,6 +296,46 @@ def damper_force_row(damper: BoucWenNumbers = THESIS_BOUC_WEN) -> np.ndarray:
     return np.array([k0, c_bw, -k0, -c_bw, alpha])  # states z_s, zdot_s, z_u, zdot_u, y
 
 
+def _phi(lam: np.ndarray, t: np.ndarray, order: int) -> np.ndarray:
+    """phi_1 = (e^(lam t) - 1) / lam or phi_2 = (e^(lam t) - 1 - lam t) / lam^2 on the grid
+    (n_t, n_lam), by their series where |lam t| is small (the origin pole: t, t^2 / 2)."""
+    z = np.outer(t, lam)
+    small = np.abs(z) < 1e-3
+    safe = np.where(small, 1.0, z)
+    with np.errstate(all="ignore"):
+        exact = (np.exp(safe) - 1.0) / safe if order == 1 else (np.exp(safe) - 1.0 - safe) / safe**2
+    series = (1.0 + z / 2.0 + z * z / 6.0 + z**3 / 24.0) if order == 1 else (0.5 + z / 6.0 + z * z / 24.0 + z**3 / 120.0)
+    scale = t[:, None] ** order
+    return np.where(small, series, exact) * scale
+
+
+def ramp_step_response(a: np.ndarray, b: np.ndarray, c: np.ndarray, d: float, t: np.ndarray, height: float,
+                       rise_time_s: float) -> np.ndarray | None:
+    """Exact output y(t) of x' = A x + b u, y = c x + d u from x(0) = 0 for the input that rises
+    linearly to ``height`` over ``rise_time_s`` s (0: a step at t = 0) and then stays, on the
+    grid t (s), through the eigendecomposition of A: e^(A t), phi_1 and phi_2 on each mode.
+    None when A is too close to defective (eigenvector condition number above 1e8)."""
+    lam, v = np.linalg.eig(a)
+    if np.linalg.cond(v) > 1e8:
+        return None
+    w = np.linalg.solve(v, b.astype(complex))  # b in modal coordinates
+    cv = c @ v
+    if rise_time_s <= 0.0:
+        modal = _phi(lam, t, 1) * (w * height)
+        return np.real(modal @ cv) + d * height
+    slope = height / rise_time_s
+    during = t <= rise_time_s
+    out = np.empty_like(t)
+    ramp = _phi(lam, t[during], 2) * (w * slope)  # int_0^t e^(A (t - s)) b slope s ds
+    out[during] = np.real(ramp @ cv) + d * slope * t[during]
+    if np.any(~during):
+        start = (_phi(lam, np.array([rise_time_s]), 2) * (w * slope))[0]  # the modal state at the rise's end
+        after = t[~during] - rise_time_s
+        modal = np.exp(np.outer(after, lam)) * start + _phi(lam, after, 1) * (w * height)
+        out[~during] = np.real(modal @ cv) + d * height
+    return out
+
+
 def linear_step_force(
     car: QuarterCarParams = THESIS_CAR,
     damper: BoucWenNumbers = THESIS_BOUC_WEN,
@@ -309,24 +349,36 @@ def linear_step_force(
     linearized quarter car on a road step.
 
     The "analytical" damping-force demand (thesis Table 8.3 reading): the exact response of
-    the linear model (python-control) to a step of ``step_m`` metres at t = 0, whose tire
-    damping term c_t r' is the impulse that the coordinate change of
-    :meth:`LinearPlant.state_space` absorbs exactly. ``rise_time_s`` > 0 makes the step a
-    linear ramp of that rise time (the same change of coordinates holds for any r(t)).
+    the linear model to a step of ``step_m`` metres at t = 0, whose tire damping term c_t r'
+    is the impulse that the coordinate change of :meth:`LinearPlant.state_space` absorbs
+    exactly. ``rise_time_s`` > 0 makes the step a linear ramp of that rise time (the same
+    change of coordinates holds for any r(t)). Solved in closed form on the modes of the
+    linear plant (:func:`ramp_step_response`; python-control's ``forced_response`` of the same
+    system, the test's reference, agrees to rounding), with ``forced_response`` as the fallback
+    for a plant whose modes are too close to defective.
     """
-    import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     if rise_time_s < 0.0 or not np.isfinite(rise_time_s):
         raise ParameterError(f"must be a non-negative number, got {rise_time_s!r}", element="rise_time_s")
     positive("step_m", step_m)
     positive("duration_s", duration_s)
     positive("dt_s", dt_s)
+    a, b, c, d = linear_step_system(car, damper)
+    t = np.arange(0.0, duration_s + dt_s / 2, dt_s)
+    force = ramp_step_response(a, b, c, d, t, step_m, rise_time_s)
+    if force is None:
+        import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
+        road = step_m * (np.minimum(t / rise_time_s, 1.0) if rise_time_s > 0.0 else np.ones_like(t))
+        response = control.forced_response(control.ss(a, b[:, None], c[None, :], [[d]]), T=t, U=road)
+        force = np.asarray(response.outputs, dtype=float).ravel()
+    i = int(np.argmax(force))
+    return float(force[i]), float(t[i])
+
+
+def linear_step_system(car: QuarterCarParams = THESIS_CAR,
+                       damper: BoucWenNumbers = THESIS_BOUC_WEN) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+    """(A, b, c, d) from the road r (m) to the damper force (N) of the linearized quarter car,
+    in the coordinates of :meth:`LinearPlant.state_space` that absorb the c_t r' impulse."""
     plant = linearize_bouc_wen(car, damper)
     row = damper_force_row(damper)
     b = plant.a @ plant.e_road + plant.b_road
-    system = control.ss(plant.a, b[:, None], row[None, :], [[float(row @ plant.e_road)]])
-    t = np.arange(0.0, duration_s + dt_s / 2, dt_s)
-    road = step_m * (np.minimum(t / rise_time_s, 1.0) if rise_time_s > 0.0 else np.ones_like(t))
-    response = control.forced_response(system, T=t, U=road)
-    force = np.asarray(response.outputs, dtype=float).ravel()
-    i = int(np.argmax(force))
-    return float(force[i]), float(t[i])
+    return plant.a, b, row, float(row @ plant.e_road)

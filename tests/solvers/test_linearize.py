@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from mrdamper.solvers import dampers, integrators, quarter_car, roads
+from mrdamper.solvers import dampers, integrators, linearize, quarter_car, roads
 from mrdamper.solvers.linearize import (
     THESIS_BOUC_WEN,
     THESIS_CAR,
@@ -71,3 +72,22 @@ def test_arx_identified_from_simulated_data_reproduces_a_validation_run() -> Non
     t = np.arange(500) * dt
     _t, zs, _ = step_response(reduced(linearize_bouc_wen()), PidGains(0, 0, 0), step_m=0.005, duration_s=4.99, dt_s=dt)
     assert agreement_percent(rise_time_s(t, zs), rise_time_s(t, model.simulate(step_u))) > 80.0
+
+
+@pytest.mark.parametrize("rise_time_s", [0.0, 0.05])
+def test_the_closed_form_step_response_equals_python_control_forced_response(rise_time_s):
+    import control
+
+    a, b, c, d = linearize.linear_step_system()
+    t = np.arange(0.0, 20.0 + 5e-4, 1e-3)
+    road = 0.075 * (np.minimum(t / rise_time_s, 1.0) if rise_time_s > 0.0 else np.ones_like(t))
+    reference = np.asarray(control.forced_response(control.ss(a, b[:, None], c[None, :], [[d]]), T=t, U=road).outputs)
+    closed = linearize.ramp_step_response(a, b, c, d, t, 0.075, rise_time_s)
+    assert np.max(np.abs(closed - reference.ravel())) <= 1e-9 * np.max(np.abs(reference))
+
+
+def test_the_linear_step_force_falls_back_to_python_control_for_a_defective_plant(monkeypatch):
+    monkeypatch.setattr(linearize, "ramp_step_response", lambda *args: None)
+    fallback = linearize.linear_step_force(duration_s=5.0)
+    monkeypatch.undo()
+    assert fallback == pytest.approx(linearize.linear_step_force(duration_s=5.0), rel=1e-9)
