@@ -91,6 +91,13 @@ def geometry_of(piston_radius: float, core_radius: float, pole_length: float, ga
                           coil_turns=turns, rod_radius_m=rod_radius)
 
 
+# what the on-state force with saturation reads (PAR-FORCE-SAT-ON, and the designed damper's force law)
+SATURATED_FORCE_BINDINGS = {
+    "turns": "MRDamper.Electromagnet.Coil.turns", "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
+    "viscosity": "MRDamper.Fluid.viscosity", "yield_scale": "MRDamper.Fluid.yield_scale",
+    "current": "MRDamper.Electromagnet.Coil.max_current", "velocity": "MRDamper.design_velocity",
+    "saturation": "MRDamper.Electromagnet.Core.saturation_flux_density",
+    "magnetics": "MRDamper.Electromagnet.magnetics", **GEOMETRY}
 MAGNETICS = ("reluctance", "fem")  # the B-H network (fast, default) or the axisymmetric field solution
 
 
@@ -245,9 +252,5 @@ def usages() -> list[ConstraintUsage]:
         use("PAR-ENVELOPE", "DesignEnvelope", "MRDamper.Geometry", name="design envelope",
             turns="MRDamper.Electromagnet.Coil.turns", current="MRDamper.Electromagnet.Coil.max_current", **GEOMETRY),
         use("PAR-FORCE-SAT-ON", "SaturatedDamperForce", "MRDamper", name="on-state force with saturation",
-            turns="MRDamper.Electromagnet.Coil.turns", rod_radius="MRDamper.Geometry.Piston.rod_radius",
-            viscosity="MRDamper.Fluid.viscosity", yield_scale="MRDamper.Fluid.yield_scale",
-            current="MRDamper.Electromagnet.Coil.max_current", velocity="MRDamper.design_velocity",
-            saturation="MRDamper.Electromagnet.Core.saturation_flux_density",
-            magnetics="MRDamper.Electromagnet.magnetics", **GEOMETRY),
+            **SATURATED_FORCE_BINDINGS),
     ]

@@ -1,7 +1,8 @@
 """The fast magnetic model against the field solution (issue 14), as constraint blocks.
 
 The verdicts on the gap flux density and the on-state force (REQ-CMP-001..003, REQ-DMP-002)
-come from the B-H reluctance network of :mod:`mrdamper.solvers.magnetic` (PAR-FORCE-SAT-ON).
+come from the B-H reluctance network of :mod:`mrdamper.solvers.magnetic` (PAR-FORCE-SAT-ON), with
+its gap fringe, coil-window leakage and distributed steel paths (:mod:`mrdamper.solvers.magnetic_network`).
 ``MagneticsCrossCheck`` solves the same damper, at one coil current, with that network and
 with the axisymmetric nonlinear FEM of :mod:`mrdamper.solvers.fem` (same steel and fluid
 curves, same calibrated fluid), and returns both and their deviation; analyses/magnetics.yaml

@@ -15,7 +15,7 @@ from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage
 
 from .blocks import constraint, text_input, use
-from .damper_design import GEOMETRY, GEOMETRY_UNITS, MAGNETICS, geometry_of, saturated_force
+from .damper_design import GEOMETRY, GEOMETRY_UNITS, MAGNETICS, SATURATED_FORCE_BINDINGS, geometry_of, saturated_force
 
 
 def _realised_damping(force_off: float, force_on: float, velocity: float, stiffness: float,
@@ -81,9 +81,5 @@ def usages() -> list[ConstraintUsage]:
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
             turns="MRDamper.Electromagnet.Coil.turns", **GEOMETRY),
         use("PAR-DESIGNED-DAMPER", "DesignedDamperLaw", "MRDamper", name="force law of the designed damper",
-            turns="MRDamper.Electromagnet.Coil.turns", rod_radius="MRDamper.Geometry.Piston.rod_radius",
-            viscosity="MRDamper.Fluid.viscosity", yield_scale="MRDamper.Fluid.yield_scale",
-            current="MRDamper.Electromagnet.Coil.max_current", velocity="MRDamper.design_velocity",
-            saturation="MRDamper.Electromagnet.Core.saturation_flux_density",
-            magnetics="MRDamper.Electromagnet.magnetics", **GEOMETRY),
+            **SATURATED_FORCE_BINDINGS),
     ]

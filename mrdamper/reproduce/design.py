@@ -112,7 +112,8 @@ def _fem_section(geometries: dict[str, DamperGeometry]) -> list[str]:
     failing = [name for name, w in worst.items() if w > bound]
     lines += [
         "",
-        "What it means for the margins. The network has no leakage and no fringing; over 0.5-2 A its",
+        "What it means for the margins. The network has the gap's fringe, the coil window's leakage and",
+        "the steel drops at each part's own flux (docs/fem.md); over 0.5-2 A its",
         "gap flux density sits up to " + ", ".join(f"{w:.1f} %" for w in worst.values()) + " (" + ", ".join(worst)
         + f") from the field solution, against the {bound:g} % the design's forces are held to",
         f"(REQ-CMP-020 {'fails on ' + ' and '.join(failing) if failing else 'passes on every geometry'}). "
@@ -132,6 +133,15 @@ def _fem_section(geometries: dict[str, DamperGeometry]) -> list[str]:
         "",
     ]
     return lines
+
+
+def _active_limits(margins: dict[str, float]) -> dict[str, bool]:
+    """Which limits the optimum sits on: name -> whether its margin is within a small band
+    (1 N of a force, 0.02 A/mm^2 of the current density, 0.2 mm of the package diameter)."""
+    bands = {"off_state_force_N": ("the off-state minimum", 1.0), "off_state_force_cap_N": ("the off-state cap", 1.0),
+             "coil_current_density_A_per_mm2": ("the coil current density", 0.02),
+             "outer_diameter_m": ("the package diameter", 0.2 * MM)}
+    return {name: abs(margins[key]) <= band for key, (name, band) in bands.items() if key in margins}
 
 
 def generate() -> str:
@@ -369,14 +379,20 @@ def generate() -> str:
         f"| outer diameter (mm) | {rep['outer_diameter_mm']:.2f} | <= 80 | {m['outer_diameter_m'] / MM:+.3f} | {thesis_rep['outer_diameter_mm']:.2f} |",
         f"| dynamic range, nonlinear | {rep['nonlinear']['dynamic_range']:.3f} | - | - | {thesis_rep['nonlinear']['dynamic_range']:.3f} |",
         "",
-        "Reading: the optimum sits on the off-state cap, the coil current density and the package",
-        "diameter" + (", with R at the envelope's top" if r_room < 1e-5 else
-                      f", R {r_room / MM:.2f} mm below the envelope's top")
-        + "; the steel is below its knee in the nonlinear circuit",
-        "(the linear circuit, which ignores saturation, would put the core above 2 T, so the linear",
-        "force is the optimistic one). The objective only rewards force, so the package limit is what",
-        "stops the search; a smaller body may meet every constraint too, with less force margin",
-        "(a minimum-diameter search is not part of this study).",
+        "Reading: the active limits of the optimum are "
+        + ", ".join(name for name, margin in _active_limits(m).items() if margin)
+        + (", with R at the envelope's top" if r_room < 1e-5 else f", R {r_room / MM:.2f} mm below the envelope's top")
+        + ("; the steel is below its knee in the nonlinear circuit"
+           if m["steel_flux_density_T"] >= 0.0 else
+           f"; the steel is {-m['steel_flux_density_T']:.2f} T above its knee in the nonlinear circuit: no geometry "
+           "of the envelope with the calibrated coil (its width z and turns N fixed) reaches the on-state force "
+           "with the steel at 1.5 T, and the search returns the least violation (a wider coil window, z a design "
+           "variable, would: tests/solvers/test_optimization.py)"),
+        "(the linear circuit, which ignores saturation, gives more force, so the linear",
+        "force is the optimistic one)."
+        + (" The objective only rewards force, so the package limit is what stops the search; a smaller body "
+           "may meet every constraint too, with less force margin (a minimum-diameter search is not part of "
+           "this study)." if m["steel_flux_density_T"] >= 0.0 else ""),
         "",
         *_fem_section({"thesis": geo, "optimized": best.geometry}),
         "## Sensitivity (figures 4.2, 4.3)",

@@ -1,34 +1,48 @@
 """Magnetic circuit of the MR piston, thesis (4.11)-(4.25), linear and nonlinear.
 
-Eight links in series (figure 4.1): 1 and 7 the radial flanges of the piston, 2 and 6 the
-MR-fluid gap, 3 and 5 the radial paths in the cylinder wall, 4 the axial return path in
-the cylinder wall, 8 the axial path through the piston core.
+Eight links (figure 4.1): 1 and 7 the radial flanges of the piston, 2 and 6 the MR-fluid gap,
+3 and 5 the radial paths in the cylinder wall, 4 the axial return path in the cylinder wall,
+8 the axial path through the piston core.
 
 Readings of thesis slips (THESIS-NOTES):
 - (4.18) A4 is the annulus of the cylinder wall, pi((R+g+t)^2 - (R+g)^2).
 - (4.25) B = phi / A_gap (the printed mu0 phi / A2 is not a flux density).
 
-Linear option (the thesis): constant relative permeabilities (fluid 5.5, steel 1600),
-reluctance sum (4.23), flux (4.24), flux densities (4.25) in every link, and a report of
-the steel links whose flux density passes a saturation limit. Nonlinear option (beyond the
-thesis): each link follows a B-H curve; the series circuit has one flux phi, so
-N I = sum_i H_i(phi / A_i) L_i is solved for phi by Brent's method (the left side is
-monotone in phi), which reduces to the linear circuit when the curves are linear.
+The thesis's series circuit (``solve_linear`` by default; ``solve_nonlinear`` with
+``fringing=False, window_leakage=False, steel_paths="thesis"``): one flux phi through the
+eight links, constant permeabilities (fluid 5.5, steel 1600; reluctance sum (4.23), flux (4.24),
+flux densities (4.25)) or B-H curves (N I = sum_i H_i(phi / A_i) L_i).
+
+The branched network (beyond the thesis; the default of ``solve_nonlinear``, an option of
+``solve_linear``): the gap's fringe, the coil window's leakage and the steel drops at the flux
+each part carries, :mod:`mrdamper.solvers.magnetic_network` (its docstring has the paths and
+their sources); the B-H curves are in :mod:`mrdamper.solvers.magnetic_materials`.
+
+Against the FEM at 0.5, 1 and 2 A (docs/fem.md): gap flux density within 3.5 % on the thesis
+and the optimized geometries and on variants of gap, wall and core (REQ-CMP-020's 5 %), the
+steel maximum within 4 % of the FEM's section means. No constant is fitted to the FEM.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from dataclasses import dataclass
-from typing import Protocol
 
 from scipy.optimize import brentq
 
 from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers._checks import finite
 from mrdamper.solvers.geometry import DamperGeometry
-
-MU0 = 4e-7 * math.pi  # H/m, permeability of vacuum
+from mrdamper.solvers.magnetic_materials import (  # re-exported: the circuit's materials
+    FLUID_RELATIVE_PERMEABILITY,
+    MU0,
+    STEEL_RELATIVE_PERMEABILITY,
+    FrohlichKennellySteel,
+    LinearMaterial,
+    MagneticMaterial,
+)
+from mrdamper.solvers.magnetic_network import Network, build_network
 
 LINK_NAMES: tuple[str, ...] = (
     "link1_piston_flange",
@@ -42,9 +56,6 @@ LINK_NAMES: tuple[str, ...] = (
 )
 GAP_LINKS = (1, 5)  # zero-based indices of links 2 and 6
 STEEL_LINKS = (0, 2, 3, 4, 6, 7)
-
-FLUID_RELATIVE_PERMEABILITY = 5.5  # thesis 4.3 (quoted there for MRF-122EG; the fluid chosen is MRF-132)
-STEEL_RELATIVE_PERMEABILITY = 1600.0  # thesis section 4.3
 STEEL_SATURATION_LIMIT_T = 1.5  # knee of low-carbon (1010/1018) steel curves
 
 
@@ -83,94 +94,65 @@ def flux_density(flux, area):  # noqa: ANN001, ANN201
     return flux / area  # (4.25) read as phi / A (the printed mu0 phi / A2 is not a density)
 
 
-# ---------------------------------------------------------------- materials
-class MagneticMaterial(Protocol):
-    """A B-H curve: H from B (monotone), and its initial relative permeability."""
+def _solve_network(net: Network, current_a: float, method: str, limit: float) -> MagneticSolution:
+    """Brent's method on the gap field H in [0, N I / 2g] (the loop's drops rise with it). At no
+    current the fluxes are zero and the reluctances and the leakage fraction are the low-field
+    limits: the same network with linear materials at the initial permeabilities, at 1 A-turn."""
+    g = net.geometry
+    mmf = g.coil_turns * abs(current_a)
+    sign = 1.0 if current_a >= 0 else -1.0
+    if mmf == 0.0:
+        limit_net = dataclasses.replace(
+            net, memo={},
+            steel=LinearMaterial(relative_permeability=net.steel.initial_relative_permeability),
+            fluid=LinearMaterial(relative_permeability=net.fluid.initial_relative_permeability))
+        low = _solve_network(limit_net, 1.0 / g.coil_turns, method, limit)
+        zero = (0.0,) * 8
+        return dataclasses.replace(low, current_a=current_a, flux_wb=0.0, gap_flux_density_t=0.0, gap_field_a_per_m=0.0,
+                                   link_flux_density_t=zero, steel_max_flux_density_t=0.0, saturated_links=(),
+                                   gap_flux_wb=0.0, fringing_flux_wb=0.0, window_flux_wb=0.0)
 
-    def field_from_flux_density(self, flux_density_t: float) -> float:
-        """H in A/m giving the flux density B in T (inverse of the B-H curve)."""
-        ...
+    def residual(field: float) -> float:
+        return net.state(field, mmf)["residual"]
 
-    @property
-    def initial_relative_permeability(self) -> float:
-        """dB/dH / mu0 at H = 0 (dimensionless)."""
-        ...
-
-
-@dataclass(frozen=True, kw_only=True)
-class LinearMaterial:
-    """B = mu0 mu_r H."""
-
-    relative_permeability: float
-
-    def __post_init__(self) -> None:
-        if not math.isfinite(self.relative_permeability) or self.relative_permeability < 1.0:
-            raise ParameterError(
-                f"must be a finite number >= 1, got {self.relative_permeability!r}",
-                element="relative_permeability",
-            )
-
-    def field_from_flux_density(self, flux_density_t: float) -> float:
-        """H = B / (mu0 mu_r) in A/m at B in T."""
-        return flux_density_t / (MU0 * self.relative_permeability)
-
-    @property
-    def initial_relative_permeability(self) -> float:
-        """mu_r (dimensionless), the same at every field."""
-        return self.relative_permeability
-
-
-@dataclass(frozen=True, kw_only=True)
-class FrohlichKennellySteel:
-    """Low-carbon steel by the Frohlich-Kennelly law B = mu0 H + H / (a + b |H|).
-
-    The form is the classical one (Frohlich 1881, Kennelly 1891; see D. Jiles,
-    *Introduction to Magnetism and Magnetic Materials*, 2nd ed., ch. 3). a and b follow
-    from the initial relative permeability (the thesis's 1600, a = 1 / (mu0 (mu_r - 1)))
-    and the saturation polarization J_s = 1/b (2.0 T, AISI 1010/1018 low-carbon steel;
-    pure iron 2.15 T, Bozorth, *Ferromagnetism*, 1951). These two numbers are the whole
-    fit: it is a textbook curve for the class of steel, not a measured 1018 curve.
-    """
-
-    initial_relative_permeability: float = STEEL_RELATIVE_PERMEABILITY
-    saturation_polarization_t: float = 2.0
-
-    def __post_init__(self) -> None:
-        if self.initial_relative_permeability <= 1.0:
-            raise ParameterError("must exceed 1", element="initial_relative_permeability")
-        if self.saturation_polarization_t <= 0.0:
-            raise ParameterError("must be positive", element="saturation_polarization_t")
-
-    def flux_density_t(self, field_a_per_m: float) -> float:
-        """B = mu0 H + H / (a + b |H|) in T at H in A/m."""
-        a = 1.0 / (MU0 * (self.initial_relative_permeability - 1.0))
-        b = 1.0 / self.saturation_polarization_t
-        return MU0 * field_a_per_m + field_a_per_m / (a + b * abs(field_a_per_m))
-
-    def field_from_flux_density(self, flux_density_t: float) -> float:
-        """H in A/m giving B in T: the closed-form inverse of the Frohlich-Kennelly law (odd in B)."""
-        # closed-form inverse: mu0 b H^2 + (1 + mu0 a - B b) H - B a = 0 for H, B >= 0
-        a = 1.0 / (MU0 * (self.initial_relative_permeability - 1.0))
-        b = 1.0 / self.saturation_polarization_t
-        bb = abs(flux_density_t)
-        p = 1.0 + MU0 * a - bb * b
-        h = 2.0 * bb * a / (p + math.sqrt(p * p + 4.0 * MU0 * b * bb * a))
-        return math.copysign(h, flux_density_t)
-
+    upper = mmf / (2.0 * g.gap_m)
+    try:
+        field = brentq(residual, 0.0, upper, xtol=1e-16 * upper, rtol=1e-13, maxiter=200)
+    except ValueError as exc:
+        raise SolverError(f"no flux found: {exc}", element="magnetic_circuit") from exc
+    st = net.state(field, mmf)
+    fluxes, sections = net.link_fluxes_areas(st)
+    link_rel = tuple(d / f for d, f in zip(st["drops"], fluxes, strict=True))
+    densities = tuple(sign * f / a for f, a in zip(fluxes, sections, strict=True))
+    return _solution(
+        method, g, current_a, densities, link_rel, limit,
+        reluctance=mmf / st["core_flux"], core_flux=sign * st["core_flux"], gap_flux=sign * st["gap_flux"],
+        gap_field=sign * field, fringing=sign * (st["end_fringe"] + st["coil_fringe"]), window=sign * st["window"],
+        leakage_fraction=1.0 - st["gap_flux"] / st["core_flux"],
+    )
 
 # ---------------------------------------------------------------- solution
 @dataclass(frozen=True)
 class MagneticSolution:
     """Result of a magnetic-circuit solve (SI).
 
-    reluctance_a_per_wb     total reluctance N I / phi (for the nonlinear solve the secant
+    reluctance_a_per_wb     total reluctance N I / phi_c (for the nonlinear solve the secant
                             value at the operating point)
-    flux_wb                 flux phi through the series circuit
-    gap_flux_density_t      B in the fluid gap, phi / A2
+    link_reluctance_a_per_wb drop / flux of links 1..8, each at the flux it carries
+    flux_wb                 flux phi_c through the core (the coil's flux); the series circuit's
+                            one flux when there is no leakage
+    gap_flux_density_t      B in the fluid gap, phi_gap / A2
     gap_field_a_per_m       H in the fluid gap (drives the yield stress)
-    link_flux_density_t     B in links 1..8
+    link_flux_density_t     B in links 1..8, each from the flux that crosses it
     steel_max_flux_density_t largest B of the steel links
     saturated_links         names of steel links whose |B| exceeds the limit
+    gap_flux_wb             flux through the gap over one pole (links 2 and 6)
+    fringing_flux_wb        fringe flux of one pole (both its ends), gap to wall outside the pole
+    window_flux_wb          flux across the coil window between the poles (negative: alongside
+                            a saturated core)
+    leakage_fraction        1 - gap flux / core flux (dimensionless; 0 for the series circuit;
+                            below 0 when the window carries more flux beside a deeply saturated
+                            core than the fringe takes, as the FEM shows for small cores)
     """
 
     method: str
@@ -185,6 +167,26 @@ class MagneticSolution:
     steel_max_flux_density_t: float
     saturated_links: tuple[str, ...]
     saturation_limit_t: float
+    gap_flux_wb: float = math.nan
+    fringing_flux_wb: float = 0.0
+    window_flux_wb: float = 0.0
+    leakage_fraction: float = 0.0
+
+
+def _solution(
+    method: str, geometry: DamperGeometry, current_a: float, densities: tuple[float, ...],
+    link_rel: tuple[float, ...], limit: float, *, reluctance: float, core_flux: float, gap_flux: float,
+    gap_field: float, fringing: float = 0.0, window: float = 0.0, leakage_fraction: float = 0.0,
+) -> MagneticSolution:
+    steel_max = max(abs(densities[i]) for i in STEEL_LINKS)
+    saturated = tuple(LINK_NAMES[i] for i in STEEL_LINKS if abs(densities[i]) > limit)
+    return MagneticSolution(
+        method=method, turns=geometry.coil_turns, current_a=current_a, reluctance_a_per_wb=reluctance,
+        link_reluctance_a_per_wb=link_rel, flux_wb=core_flux, gap_flux_density_t=densities[1],
+        gap_field_a_per_m=gap_field, link_flux_density_t=densities, steel_max_flux_density_t=steel_max,
+        saturated_links=saturated, saturation_limit_t=limit, gap_flux_wb=gap_flux, fringing_flux_wb=fringing,
+        window_flux_wb=window, leakage_fraction=leakage_fraction,
+    )
 
 
 def _lengths_areas(geometry: DamperGeometry) -> tuple[tuple[float, ...], tuple[float, ...]]:
@@ -206,23 +208,9 @@ def _finish(
     areas: tuple[float, ...], link_rel: tuple[float, ...], gap_field: float, limit: float,
 ) -> MagneticSolution:
     densities = tuple(flux_density(flux, a) for a in areas)  # (4.25) in every link
-    steel_max = max(abs(densities[i]) for i in STEEL_LINKS)
-    saturated = tuple(LINK_NAMES[i] for i in STEEL_LINKS if abs(densities[i]) > limit)
     total = geometry.coil_turns * current_a / flux if flux != 0.0 else sum(link_rel)
-    return MagneticSolution(
-        method=method,
-        turns=geometry.coil_turns,
-        current_a=current_a,
-        reluctance_a_per_wb=total,
-        link_reluctance_a_per_wb=link_rel,
-        flux_wb=flux,
-        gap_flux_density_t=densities[1],
-        gap_field_a_per_m=gap_field,
-        link_flux_density_t=densities,
-        steel_max_flux_density_t=steel_max,
-        saturated_links=saturated,
-        saturation_limit_t=limit,
-    )
+    return _solution(method, geometry, current_a, densities, link_rel, limit, reluctance=total,
+                     core_flux=flux, gap_flux=flux, gap_field=gap_field)
 
 
 def solve_linear(
@@ -232,9 +220,23 @@ def solve_linear(
     fluid_relative_permeability: float = FLUID_RELATIVE_PERMEABILITY,
     steel_relative_permeability: float = STEEL_RELATIVE_PERMEABILITY,
     saturation_limit_t: float = STEEL_SATURATION_LIMIT_T,
+    fringing: bool = False,
+    window_leakage: bool = False,
+    steel_paths: str = "thesis",
 ) -> MagneticSolution:
-    """The thesis's linear circuit (4.11)-(4.25) at a coil current in A."""
+    """The thesis's linear circuit (4.11)-(4.25) at a coil current in A.
+
+    By default exactly the thesis's series circuit. ``fringing``, ``window_leakage`` and
+    ``steel_paths="distributed"`` give the branched network of :func:`solve_nonlinear` with
+    the constant permeabilities (beyond the thesis).
+    """
     finite("current_a", current_a)
+    if fringing or window_leakage or steel_paths != "thesis":
+        steel = LinearMaterial(relative_permeability=steel_relative_permeability)
+        fluid = LinearMaterial(relative_permeability=fluid_relative_permeability)
+        net = build_network(geometry, steel, fluid, *_lengths_areas(geometry), fringing=fringing,
+                            window_leakage=window_leakage, steel_paths=steel_paths)
+        return _solve_network(net, current_a, "linear", saturation_limit_t)
     lengths, areas = _lengths_areas(geometry)
     mu = [steel_relative_permeability] * 8
     for i in GAP_LINKS:
@@ -254,54 +256,27 @@ def solve_nonlinear(
     steel: MagneticMaterial | None = None,
     fluid: MagneticMaterial | None = None,
     saturation_limit_t: float = STEEL_SATURATION_LIMIT_T,
+    fringing: bool = True,
+    window_leakage: bool = True,
+    steel_paths: str = "distributed",
 ) -> MagneticSolution:
-    """Circuit with B-H curves: N I = sum_i H_i(phi / A_i) L_i solved for phi.
+    """The piston's network with B-H curves at a coil current in A (beyond the thesis).
 
-    Defaults: Frohlich-Kennelly low-carbon steel, Carlson's MRF-132DG curve. Brent's
-    method on [0, phi0], phi0 the flux with the curves' initial permeabilities (an upper
-    bound because the curves' differential permeability only falls with the field).
+    Defaults: Frohlich-Kennelly low-carbon steel, Carlson's MRF-132DG curve, the gap's
+    fringe tubes (``fringing``), the coil window's leakage (``window_leakage``) and the steel
+    drops integrated over each part's flux distribution (``steel_paths="distributed"``); see
+    the module docstring. With ``fringing=False, window_leakage=False, steel_paths="thesis"``
+    it is the thesis's series circuit, N I = sum_i H_i(phi / A_i) L_i, with B-H curves.
+    Solved by Brent's method on the gap field H (the loop's drops rise with it).
     """
     from mrdamper.solvers.fluid import CarlsonFluid  # noqa: PLC0415
 
     finite("current_a", current_a)
     steel = FrohlichKennellySteel() if steel is None else steel
     fluid = CarlsonFluid() if fluid is None else fluid
-    lengths, areas = _lengths_areas(geometry)
-    materials = [steel] * 8
-    for i in GAP_LINKS:
-        materials[i] = fluid
-    mmf = geometry.coil_turns * abs(current_a)
-    sign = 1.0 if current_a >= 0 else -1.0
-
-    def residual(flux: float) -> float:
-        return sum(
-            m.field_from_flux_density(flux / a) * ln
-            for m, a, ln in zip(materials, areas, lengths, strict=True)
-        ) - mmf
-
-    initial_rel = [
-        reluctance(ln, m.initial_relative_permeability, a)
-        for m, a, ln in zip(materials, areas, lengths, strict=True)
-    ]
-    if mmf == 0.0:
-        flux = 0.0
-    else:
-        upper = mmf / sum(initial_rel)
-        if residual(upper) < 0.0:  # a curve with rising permeability: widen the bracket
-            upper = mmf * max(areas) * MU0 / min(lengths) * 10.0
-        try:
-            flux = brentq(residual, 0.0, upper, xtol=1e-15, rtol=1e-12, maxiter=200)
-        except ValueError as exc:
-            raise SolverError(f"no flux found: {exc}", element="magnetic_circuit") from exc
-    flux *= sign
-    fields = [m.field_from_flux_density(flux / a) for m, a in zip(materials, areas, strict=True)]
-    link_rel = tuple(
-        (h * ln / flux) if flux != 0.0 else r0
-        for h, ln, r0 in zip(fields, lengths, initial_rel, strict=True)
-    )
-    return _finish(
-        "nonlinear", geometry, current_a, flux, areas, link_rel, fields[1], saturation_limit_t
-    )
+    net = build_network(geometry, steel, fluid, *_lengths_areas(geometry), fringing=fringing,
+                        window_leakage=window_leakage, steel_paths=steel_paths)
+    return _solve_network(net, current_a, "nonlinear", saturation_limit_t)
 
 
 def solve(geometry: DamperGeometry, current_a: float, *, model: str = "linear") -> MagneticSolution:

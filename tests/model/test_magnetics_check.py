@@ -47,8 +47,9 @@ def test_the_cross_check_puts_the_b_h_network_beside_the_field_solution(project)
     assert out["fem_steel_section_max"] == pytest.approx(field.steel_section_max_t, rel=1e-12)
     expected = 100.0 * abs(network.gap_flux_density_t / field.gap_flux_density_t - 1.0)
     assert out["gap_deviation"] == pytest.approx(expected, rel=1e-12)
-    # the network has no leakage: at 2 A it puts more flux in the gap than the field solution
-    assert out["network_gap_flux_density"] > out["fem_gap_flux_density"] and out["leakage_fraction"] > 0.1
+    # the network's fringe and window paths (docs/fem.md) keep it within 5 % of the field solution at 2 A,
+    # where the field solution shows a real leakage
+    assert out["gap_deviation"] <= 5.0 and out["leakage_fraction"] > 0.1
 
 
 def test_the_worst_deviation_is_the_largest_of_the_three(project):
@@ -100,7 +101,8 @@ def test_a_variant_can_judge_the_on_state_circuit_by_the_field_solution(builtin_
     assert field["PAR-FORCE-SAT-ON.gap_flux_density"].value == pytest.approx(
         field["AN-MAG-2A.fem_gap_flux_density"].value, rel=1e-12)
     assert fast["PAR-FORCE-SAT-ON.force"].value == pytest.approx(fast["AN-MAG-2A.network_force"].value, rel=1e-12)
-    assert field["PAR-FORCE-SAT-ON.steel_max"].value > fast["PAR-FORCE-SAT-ON.steel_max"].value
+    # the network's steel densities are its links' section values, the FEM's its sections' means: within 5 %
+    assert field["PAR-FORCE-SAT-ON.steel_max"].value == pytest.approx(fast["PAR-FORCE-SAT-ON.steel_max"].value, rel=0.05)
 
 
 def test_an_unknown_magnetics_choice_is_bad_input(builtin_copy, tmp_path, capsys):

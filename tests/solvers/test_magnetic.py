@@ -15,6 +15,8 @@ GEO = DamperGeometry(
     cylinder_thickness_m=0.008, coil_width_m=0.010, coil_turns=300.0,
 )
 ureg = pint.UnitRegistry()
+SERIES = {"fringing": False, "window_leakage": False, "steel_paths": "thesis"}  # the thesis's series circuit
+NETWORK = {"fringing": True, "window_leakage": True, "steel_paths": "distributed"}  # solve_nonlinear's defaults
 
 
 def test_reluctance_network_matches_a_hand_calculation():
@@ -46,7 +48,7 @@ def test_nonlinear_solver_with_linear_materials_equals_the_closed_form():
     lin = magnetic.solve_linear(GEO, 2.0)
     non = magnetic.solve_nonlinear(
         GEO, 2.0, steel=LinearMaterial(relative_permeability=1600.0),
-        fluid=LinearMaterial(relative_permeability=5.5),
+        fluid=LinearMaterial(relative_permeability=5.5), **SERIES,
     )
     assert non.flux_wb == pytest.approx(lin.flux_wb, rel=1e-9)
     assert non.gap_field_a_per_m == pytest.approx(lin.gap_field_a_per_m, rel=1e-9)
@@ -58,7 +60,7 @@ def test_nonlinear_circuit_reduces_to_the_linear_one_at_low_current():
     for current in (1e-4, 1e-5, 1e-6):
         lin = magnetic.solve_linear(
             GEO, current, fluid_relative_permeability=fluid.initial_relative_permeability,
-            steel_relative_permeability=steel.initial_relative_permeability,
+            steel_relative_permeability=steel.initial_relative_permeability, **NETWORK,
         )
         non = magnetic.solve_nonlinear(GEO, current, steel=steel, fluid=fluid)
         gaps.append(abs(non.flux_wb / lin.flux_wb - 1.0))
