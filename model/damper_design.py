@@ -19,8 +19,7 @@ from .blocks import constraint, text_input, use
 from .structure import GEOMETRY_PATHS
 
 LINKS = range(1, 9)
-GEOMETRY = {**{name: path for name, path in GEOMETRY_PATHS.items() if name != "rod_radius"},
-            "coil_width": "MRDamper.Electromagnet.Coil.width"}
+GEOMETRY = {name: path for name, path in GEOMETRY_PATHS.items() if name != "rod_radius"}
 GEOMETRY_UNITS = {name: "m" for name in GEOMETRY}
 
 
@@ -232,8 +231,8 @@ def usages() -> list[ConstraintUsage]:
     on-state force with B-H saturation (its solver chosen by ``MRDamper.Electromagnet.magnetics``)."""
     return [
         use("PAR-CALIBRATION", "Calibration", "MRDamper", name="calibrated constants",
-            coil_turns="MRDamper.Electromagnet.Coil.turns", coil_width="MRDamper.Electromagnet.Coil.width",
-            viscosity="MRDamper.Fluid.viscosity", yield_scale="MRDamper.Fluid.yield_scale"),
+            coil_turns="MRDamper.Electromagnet.Coil.turns", viscosity="MRDamper.Fluid.viscosity",
+            yield_scale="MRDamper.Fluid.yield_scale"),
         use("PAR-LINKS", "MagneticLinks", "MRDamper.Electromagnet", name="magnetic links", **GEOMETRY),
         use("PAR-RELUCTANCE", "Reluctance", "MRDamper.Electromagnet", name="total reluctance",
             fluid_permeability="MRDamper.Fluid.relative_permeability",

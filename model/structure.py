@@ -12,7 +12,8 @@ from __future__ import annotations
 
 from mrdamper.solvers import semi_active
 from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, MM, SYMBOLS
-from mrdamper.solvers.optimization import DESIGN_ENVELOPE_M
+from mrdamper.solvers import calibration
+from mrdamper.solvers.optimization import COIL_WIDTH_ENVELOPE_M, DESIGN_ENVELOPE_M
 from mrdamper.sysml.elements import Block, Part, ValueProperty
 
 from .blocks import value
@@ -45,6 +46,7 @@ GEOMETRY_PATHS = {"piston_radius": "MRDamper.Geometry.Piston.radius",
                   "pole_length": "MRDamper.Geometry.Piston.pole_length",
                   "gap": "MRDamper.Geometry.Gap.thickness",
                   "cylinder_thickness": "MRDamper.Geometry.Cylinder.thickness",
+                  "coil_width": "MRDamper.Electromagnet.Coil.width",
                   "rod_radius": "MRDamper.Geometry.Piston.rod_radius"}
 
 
@@ -109,7 +111,11 @@ def blocks() -> list[Block]:
         _block("MRDamper.Electromagnet.Coil", "Coil", "Excitation coil; turns calibrated (THESIS-NOTES).",
                values=[value("max_current", "A", 2.0, "full excitation current, thesis 4.2"),
                        value("turns", "", None, "N, calibrated (PAR-CALIBRATION)"),
-                       value("width", "m", None, "z, calibrated (PAR-CALIBRATION)")]),
+                       value("width", "m", calibration.DEFAULT_COIL_WIDTH_M,
+                             "z, the coil window's axial width: the calibration's coil of the thesis piston "
+                             "(calibration.DEFAULT_COIL_WIDTH_M); the optimized and robust variants choose "
+                             f"it within {COIL_WIDTH_ENVELOPE_M[0] / MM:g}-{COIL_WIDTH_ENVELOPE_M[1] / MM:g} mm",
+                             (COIL_WIDTH_ENVELOPE_M[0], COIL_WIDTH_ENVELOPE_M[1]))]),
         _block("MRDamper.Electromagnet.Core", "Core", "Low-carbon steel magnetic links.",
                values=[value("relative_permeability", "", 1600.0, "mu_s, thesis 4.3"),
                        value("saturation_flux_density", "T", 1.5, "low-carbon steel knee")]),

@@ -140,7 +140,7 @@ def _active_limits(margins: dict[str, float]) -> dict[str, bool]:
     (1 N of a force, 0.02 A/mm^2 of the current density, 0.2 mm of the package diameter)."""
     bands = {"off_state_force_N": ("the off-state minimum", 1.0), "off_state_force_cap_N": ("the off-state cap", 1.0),
              "coil_current_density_A_per_mm2": ("the coil current density", 0.02),
-             "outer_diameter_m": ("the package diameter", 0.2 * MM)}
+             "outer_diameter_m": ("the package diameter", 0.2 * MM), "steel_flux_density_T": ("the steel's knee", 0.005)}
     return {name: abs(margins[key]) <= band for key, (name, band) in bands.items() if key in margins}
 
 
@@ -361,6 +361,9 @@ def generate() -> str:
         lo, hi = optimization.DEFAULT_BOUNDS_M[n]
         elo, ehi = aware.bounds[n]
         lines.append(f"| {SYMBOLS[n]} | {lo / MM:g}-{hi / MM:g} | {elo / MM:g}-{ehi / MM:g} | {getattr(best.geometry, n) / MM:.3f} |")
+    zlo, zhi = optimization.COIL_WIDTH_ENVELOPE_M
+    lines.append(f"| z (coil width) | {thesis_geometry().coil_width_m / MM:g} (calibration) | {zlo / MM:g}-{zhi / MM:g} "
+                 f"| {best.geometry.coil_width_m / MM:.3f} |")
     m = rep["margins"]
     r_room = aware.bounds["piston_radius_m"][1] - best.geometry.piston_radius_m
     lines += [
@@ -382,12 +385,11 @@ def generate() -> str:
         "Reading: the active limits of the optimum are "
         + ", ".join(name for name, margin in _active_limits(m).items() if margin)
         + (", with R at the envelope's top" if r_room < 1e-5 else f", R {r_room / MM:.2f} mm below the envelope's top")
-        + ("; the steel is below its knee in the nonlinear circuit"
+        + ("; the steel is at or below its knee in the nonlinear circuit"
            if m["steel_flux_density_T"] >= 0.0 else
            f"; the steel is {-m['steel_flux_density_T']:.2f} T above its knee in the nonlinear circuit: no geometry "
            "of the envelope with the calibrated coil (its width z and turns N fixed) reaches the on-state force "
-           "with the steel at 1.5 T, and the search returns the least violation (a wider coil window, z a design "
-           "variable, would: tests/solvers/test_optimization.py)"),
+           "with the steel at 1.5 T, and the search returns the least violation"),
         "(the linear circuit, which ignores saturation, gives more force, so the linear",
         "force is the optimistic one)."
         + (" The objective only rewards force, so the package limit is what stops the search; a smaller body "

@@ -140,10 +140,11 @@ class DamperGeometry:
         return self.replace(**{n: float(v) for n, v in zip(DESIGN_VARIABLES, values, strict=True)})
 
     def design_lengths(self) -> dict[str, float]:
-        """The design variables and the effective rod radius in metres, keyed by their names
-        without the unit (``gap``, ..., ``rod_radius``): what a generated variant sets."""
+        """The design variables, the coil width and the effective rod radius in metres, keyed by
+        their names without the unit (``gap``, ..., ``coil_width``, ``rod_radius``): what a
+        generated variant sets."""
         lengths = {name.removesuffix("_m"): getattr(self, name) for name in DESIGN_VARIABLES}
-        return {**lengths, "rod_radius": self.effective_rod_radius_m}
+        return {**lengths, "coil_width": self.coil_width_m, "rod_radius": self.effective_rod_radius_m}
 
     def as_mm(self) -> dict[str, float]:
         """Lengths in mm keyed without the ``_m`` suffix (``coil_turns`` as a count)."""

@@ -1,21 +1,14 @@
 """Geometric optimization of the MR damper, thesis section 4.4, (4.32)-(4.34).
 
-- the search is :func:`mrdamper.solvers.pattern_search.hooke_jeeves`, a bound-constrained
-  Hooke-Jeeves pattern search;
-- :func:`objective`: the weighted objective (4.33),
-  J = a1 F_on / F_t + a2 tau_gap / tau_sat + a3 D / D_t, maximized, with the constraints
-  (4.34) 0 < B < B_max, 0 < I <= 2 A, bounds on G, and the force range of (4.6)-(4.7):
-  F_off >= 826 N at 0 A and F_on >= 2150 N at 2 A, both at 0.5 m/s (quadratic penalty on
-  the relative violation). Beyond (4.34): the off-state force is also kept below
-  826 N x 1.05 (the 5 % tolerance of section 4.2); without that cap the objective just
-  drives every variable to the force-maximizing corner and the off-state force (ride
-  comfort) to twice its minimum. The thesis prints no weights or targets; the defaults are
-  a1 = a2 = a3 = 1/3, F_t = 2150 N, D_t = 2150 / 826 (the dynamic range the force window
-  asks for), tau_sat the fluid's saturation yield stress, and tau_gap the yield stress in
-  the gap (the reading of (4.33)'s tau_d / tau_y).
-- :func:`pareto_front`: epsilon-constraint sweep: maximize F_on subject to F_off <= eps for
-  a range of eps, then keep the non-dominated points (off-state low for comfort, on-state
-  high for control authority).
+- the search: :func:`mrdamper.solvers.pattern_search.hooke_jeeves` (bound-constrained);
+- the weighted objective (4.33), J = a1 F_on / F_t + a2 tau_gap / tau_sat + a3 D / D_t,
+  maximized under (4.34) 0 < B < B_max, 0 < I <= 2 A, bounds on G, and (4.6)-(4.7): F_off >=
+  826 N at 0 A, F_on >= 2150 N at 2 A, at 0.5 m/s (penalty on the relative violation). Beyond
+  (4.34): F_off <= 826 N x 1.05 (the 5 % tolerance of 4.2), or the search drives the off-state
+  force (ride comfort) to twice its minimum. The thesis prints no weights or targets: a1 = a2
+  = a3 = 1/3, F_t = 2150 N, D_t = 2150 / 826, tau_sat the fluid's saturation yield stress,
+  tau_gap the gap's yield stress (the reading of (4.33)'s tau_d / tau_y).
+- :func:`pareto_front`: epsilon-constraint sweep (max F_on s.t. F_off <= eps), non-dominated points.
 
 Saturation-aware design (beyond the thesis). With the thesis's own reluctance network the
 core (link 8, A8 = pi Rc^2) carries the whole flux, so B_core = B_gap A2 / A8 =
@@ -30,16 +23,17 @@ core, which no steel carries. :func:`saturation_aware_problem` adds to (4.34)
 - coil: the N calibrated turns at I_max must fit the coil window (R - Rc) x z at a copper
   fill factor of 0.6 with a current density <= 12 A/mm^2 (see
   :data:`MAX_COIL_CURRENT_DENSITY_A_PER_M2`); without it the search shrinks the coil
-  window to nothing to widen the core;
+  window to nothing to widen the core; the coil width z is a variable of the search
+  (:data:`COIL_WIDTH_ENVELOPE_M`): with the calibrated 10 mm no envelope geometry keeps the
+  steel at 1.5 T once the network has leakage (docs/fem.md);
 - package: outer diameter 2 (R + g + t) <= 80 mm (:data:`MAX_OUTER_DIAMETER_M`);
 - force range: (4.6)-(4.7) read as damping ratios c / c_crit of the corner (F = zeta 2
   sqrt(K_s M_s) v: 959 N off, 2494 N on at 0.5 m/s) instead of the thesis's zeta x F_max
   (826/2150 N), which would give the corner only zeta 0.215/0.56 (REQ-SYS-003/004);
 
-and searches the wider :data:`DESIGN_ENVELOPE_M`. :func:`thesis_box_bound` shows that the
-thesis box (Tables 4.1/4.2) admits no such design, :func:`optimized_design` is the design of
-the project's ``optimized`` variant. The thesis problem (:class:`DesignProblem` defaults:
-linear circuit, thesis box, no steel or coil constraint) is kept for the reproduction.
+and searches the wider :data:`DESIGN_ENVELOPE_M`; :func:`optimized_design` is the ``optimized``
+variant's design. The thesis problem (:class:`DesignProblem` defaults: linear circuit, thesis
+box, no steel or coil constraint) is kept for the reproduction.
 """
 
 from __future__ import annotations
@@ -72,8 +66,7 @@ MIN_ON_STATE_FORCE_N = 2150.0  # (4.7)
 OFF_STATE_TOLERANCE = 0.05  # section 4.2: "a tolerance of 5 percent" on the off-state force
 MAX_GAP_FLUX_DENSITY_T = 1.5  # B_max of (4.34); the linear circuit, MRF-132DG near saturation
 MAX_STEEL_FLUX_DENSITY_T = magnetic.STEEL_SATURATION_LIMIT_T  # 1.5 T, low-carbon steel knee
-#: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 is
-#: the usual range; 0.6 taken).
+#: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
 COIL_FILL_FACTOR = 0.6
 #: Largest coil current density at I_max, A/m^2 (12 A/mm^2). An engineering judgement, not a
 #: cited number: above the 3-6 A/mm^2 of continuously rated coils, acceptable for a coil
@@ -84,8 +77,7 @@ MAX_COIL_CURRENT_DENSITY_A_PER_M2 = 12e6
 #: engineering judgement: the envelope bounds each variable, but the thesis objective
 #: (4.33) only rewards force, so without a coupled size limit the search goes to the
 #: corner R = 32, t = 15 mm (a 98 mm body). 80 mm leaves room for a coil-over spring seat
-#: in a passenger-car strut; the smallest design meeting every other constraint is about
-#: 66 mm.
+#: in a passenger-car strut.
 MAX_OUTER_DIAMETER_M = 80.0 * MM
 
 #: Design envelope (lower, upper) in m of the saturation-aware search, wider than the
@@ -96,13 +88,11 @@ MAX_OUTER_DIAMETER_M = 80.0 * MM
 #:   the large-bore end. An MR piston also carries the coil, so it sits at the large end.
 #: - Rc 6-28 mm: the box only bounds it by R - 4 mm at the largest R; the coupled limit is
 #:   the coil window, checked by the current-density constraint, and Rc < R by the geometry.
-#: - L 10-25 mm: pole length; the piston length 2L + z (z 10 mm) stays 30-60 mm, the length
-#:   of a conventional piston and valve stack.
+#: - L 10-25 mm: pole length; with z 10 mm the piston 2L + z is 30-60 mm long, a piston and valve stack.
 #: - g 0.8-2.0 mm: MR valve gaps are commonly 0.5-2 mm (LORD/Carlson design guidance); below
 #:   about 0.8 mm the off-state force and the sensitivity to tolerances (4.1) grow fast.
-#: - t 5-15 mm: the cylinder is the flux return (link 4), so it is thicker than the 1.5-2.5
-#:   mm tube of a conventional damper; 15 mm keeps the outer diameter
-#:   2 (R + g + t) below about 100 mm.
+#: - t 5-15 mm: the cylinder is the flux return (link 4), thicker than the 1.5-2.5 mm tube of a
+#:   conventional damper; 15 mm keeps the outer diameter 2 (R + g + t) below about 100 mm.
 DESIGN_ENVELOPE_M = MappingProxyType(
     {
         "piston_radius_m": (15.0 * MM, 32.0 * MM),
@@ -112,6 +102,13 @@ DESIGN_ENVELOPE_M = MappingProxyType(
         "cylinder_thickness_m": (5.0 * MM, 15.0 * MM),
     }
 )
+
+
+#: Coil width z when the design chooses it (saturation-aware problem), m: 5-30 mm keeps the piston
+#: 2L + z at 25-80 mm, a monotube piston that carries its coil (a judgement, as the envelope above;
+#: the calibration's 10 mm is the thesis piston's coil). A wider window lets the core grow without
+#: crowding the copper; its cost is the viscous length 2L + z of (4.29), limited by the off-state cap.
+COIL_WIDTH_ENVELOPE_M = (5.0 * MM, 30.0 * MM)
 
 
 def coil_current_density(
@@ -154,6 +151,8 @@ class DesignProblem:
     coil_fill_factor: float = COIL_FILL_FACTOR
     #: package constraint on 2 (R + g + t), m (None: not imposed, as in the thesis)
     max_outer_diameter_m: float | None = None
+    #: bounds on the coil width z when the search chooses it too, m (None: z is the base's, as in the thesis)
+    coil_width_bounds_m: tuple[float, float] | None = None
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
@@ -173,6 +172,24 @@ class DesignProblem:
             raise ParameterError("must be in (0, 1]", element="coil_fill_factor")
         if self.max_outer_diameter_m is not None and not self.max_outer_diameter_m > 0.0:
             raise ParameterError("must be positive", element="max_outer_diameter_m")
+        z = self.coil_width_bounds_m
+        if z is not None and not 0.0 < z[0] < z[1]:
+            raise ParameterError(f"must be 0 < low < high, got {z!r}", element="coil_width_bounds_m")
+
+    @property
+    def variables(self) -> tuple[str, ...]:
+        """The search's variables: the design variables, and ``coil_width_m`` when it is free."""
+        return (*DESIGN_VARIABLES, "coil_width_m") if self.coil_width_bounds_m is not None else DESIGN_VARIABLES
+
+    def limits(self, name: str) -> tuple[float, float]:
+        """(low, high) bound of a search variable, m."""
+        return self.coil_width_bounds_m if name == "coil_width_m" else self.bounds[name]  # type: ignore[return-value]
+
+    def geometry(self, base: DamperGeometry, x: Sequence[float]) -> DamperGeometry:
+        """``base`` with the search vector ``x`` (m, in :attr:`variables` order) set."""
+        if self.coil_width_bounds_m is not None:
+            base = base.replace(coil_width_m=float(x[-1]))
+        return base.with_design_vector(list(x[: len(DESIGN_VARIABLES)]))
 
 
 def saturation_aware_problem(
@@ -188,7 +205,9 @@ def saturation_aware_problem(
     the on-state minimum at ``velocity_m_per_s`` (m/s); by default the damping ratios 0.25 and
     0.65 of the section 4.3 corner read as c / c_crit (959/2494 N at 0.5 m/s,
     :func:`mrdamper.solvers.spring.realised_force_range`), not the thesis's zeta x F_max
-    (826/2150 N, which give that corner 0.215/0.56). The model passes its own values.
+    (826/2150 N, which give that corner 0.215/0.56). The model passes its own values. The coil
+    width z is a variable of the search too, within :data:`COIL_WIDTH_ENVELOPE_M` (the turns
+    stay the calibrated N; the current density constraint holds them to the window).
     """
     low, high = spring.realised_force_range(velocity_m_per_s) if force_range_n is None else force_range_n
     positive("off-state force", low)
@@ -205,6 +224,7 @@ def saturation_aware_problem(
         max_steel_flux_density_t=MAX_STEEL_FLUX_DENSITY_T,
         max_coil_current_density_a_per_m2=MAX_COIL_CURRENT_DENSITY_A_PER_M2,
         max_outer_diameter_m=MAX_OUTER_DIAMETER_M,
+        coil_width_bounds_m=COIL_WIDTH_ENVELOPE_M,
     )
 
 
@@ -281,8 +301,8 @@ def evaluate(
         ) / 1e6
     if problem.max_outer_diameter_m is not None:  # beyond (4.34): package
         margins["outer_diameter_m"] = problem.max_outer_diameter_m - outer_diameter(geometry)
-    for name in DESIGN_VARIABLES:
-        low, high = problem.bounds[name]
+    for name in problem.variables:
+        low, high = problem.limits(name)
         value = getattr(geometry, name)
         margins[f"{name}_bound"] = min(value - low, high - value)  # (4.34) G_min <= G <= G_max
     return Evaluation(
@@ -345,9 +365,8 @@ def optimize(
     fluid: FluidModel | None = None,
     min_step: float = 1e-5,
 ) -> OptimizationResult:
-    """Hooke-Jeeves search of (4.33) subject to (4.34) over the design variables.
-
-    ``base`` supplies z and N (default: the thesis geometry with the calibrated values).
+    """Hooke-Jeeves search of (4.33) subject to (4.34) over ``problem.variables``; ``base``
+    supplies N and, unless the problem frees it, z (default: the calibrated thesis geometry).
     ``start`` is ``"lower"`` (the lower bounds, as the thesis's iterations start),
     ``"center"``, or ``"both"`` (default: both starts, the better feasible result kept; a
     pattern search can stall on a curved active constraint). The history holds the
@@ -359,8 +378,8 @@ def optimize(
     fluid = calibrated_fluid() if fluid is None else fluid
     problem = DesignProblem() if problem is None else problem
     base = thesis_geometry() if base is None else base
-    lower = [problem.bounds[n][0] for n in DESIGN_VARIABLES]
-    upper = [problem.bounds[n][1] for n in DESIGN_VARIABLES]
+    lower = [problem.limits(n)[0] for n in problem.variables]
+    upper = [problem.limits(n)[1] for n in problem.variables]
     center = [(a + b) / 2 for a, b in zip(lower, upper, strict=True)]
     starts = {"lower": [lower], "center": [center], "both": [lower, center]}
     if start not in starts:
@@ -369,7 +388,7 @@ def optimize(
 
     def merit(x: Sequence[float], smooth: bool) -> float:
         try:
-            geometry = base.with_design_vector(list(x))
+            geometry = problem.geometry(base, x)
         except ParameterError:
             return math.inf  # not a geometry (Rc >= R): the pattern search steps back
         return _penalized(evaluate(geometry, problem, fluid=fluid), problem, smooth=smooth)
@@ -387,10 +406,10 @@ def optimize(
     rough, result = min(pairs, key=lambda pair: pair[1].value)
     evaluations = sum(r.evaluations + p.evaluations for r, p in pairs)
     history = tuple(
-        evaluate(base.with_design_vector(list(step.x)), problem, fluid=fluid)
+        evaluate(problem.geometry(base, step.x), problem, fluid=fluid)
         for step in (*rough.history, *result.history[1:])
     )
-    best = evaluate(base.with_design_vector(list(result.x)), problem, fluid=fluid)
+    best = evaluate(problem.geometry(base, result.x), problem, fluid=fluid)
     return OptimizationResult(best, history, evaluations, time.perf_counter() - t0, problem)
 
 
@@ -420,13 +439,13 @@ def pareto_front(
     fluid = calibrated_fluid() if fluid is None else fluid
     problem = DesignProblem() if problem is None else problem
     base = thesis_geometry() if base is None else base
-    lower = [problem.bounds[n][0] for n in DESIGN_VARIABLES]
-    upper = [problem.bounds[n][1] for n in DESIGN_VARIABLES]
+    lower = [problem.limits(n)[0] for n in problem.variables]
+    upper = [problem.limits(n)[1] for n in problem.variables]
     center = [(a + b) / 2 for a, b in zip(lower, upper, strict=True)]
     v, i_max = problem.velocity_m_per_s, problem.max_current_a
 
     def forces(x: Sequence[float]) -> tuple[float, float, float]:
-        geo = base.with_design_vector(list(x))
+        geo = problem.geometry(base, x)
         off = valve.damper_force(geo, 0.0, v, fluid=fluid)
         on = valve.damper_force(geo, i_max, v, fluid=fluid)
         return off.total_n, on.total_n, on.gap_flux_density_t
@@ -444,7 +463,7 @@ def pareto_front(
         res = hooke_jeeves(penalized, center, lower, upper, min_step=1e-4)
         off, on, _ = forces(res.x)
         if off <= eps * (1 + 1e-3):
-            found.append(ParetoPoint(off, on, on / off, base.with_design_vector(list(res.x))))
+            found.append(ParetoPoint(off, on, on / off, problem.geometry(base, res.x)))
     front = [
         p for p in found
         if not any(
@@ -466,7 +485,7 @@ def optimized_design(
 
     Hooke-Jeeves search of (4.33) under :func:`saturation_aware_problem` (with these force
     targets in N at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's) over
-    :data:`DESIGN_ENVELOPE_M`, z and N from the default calibration. The geometry is
+    :data:`DESIGN_ENVELOPE_M` and :data:`COIL_WIDTH_ENVELOPE_M`, N from the default calibration. The geometry is
     ``optimized_design().geometry`` (a :class:`DamperGeometry`); see :func:`optimized_geometry`.
     """
     problem = saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)

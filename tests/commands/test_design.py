@@ -89,9 +89,8 @@ def test_optimize_reports_a_feasible_optimum_and_the_thesis_margins(capsys):
     report = doc["optimum_report"]
     assert report["off_state_force_N"] >= 826
     assert report["nonlinear"]["on_state_force_N"] >= 2150
-    # the calibrated coil (z 10 mm) leaves the saturation-aware optimum's steel above 1.5 T (docs/fem.md)
-    assert not doc["optimum"]["feasible"] and not report["feasible"]
-    assert 1.5 < report["nonlinear"]["steel_max_flux_density_T"] < 1.8
+    assert doc["optimum"]["feasible"] and report["feasible"]
+    assert report["nonlinear"]["steel_max_flux_density_T"] <= 1.5
     assert doc["thesis_box_bound"]["infeasible"]
     assert not doc["thesis_geometry_saturation_aware"]["feasible"]
 
@@ -103,8 +102,8 @@ def test_optimized_geometry_reports_the_saturation_aware_design(capsys):
     assert code == 0
     doc = json.loads(out)
     assert doc["geometry_mm"]["piston_radius_mm"] == pytest.approx(optimized_geometry().piston_radius_m * 1e3)
-    assert not doc["saturation"]["meets_saturation_aware_constraints"]  # its steel: 1.67 T
-    assert doc["saturation"]["nonlinear_saturated_links"] != []
+    assert doc["saturation"]["meets_saturation_aware_constraints"]
+    assert doc["saturation"]["nonlinear_saturated_links"] == []
     assert doc["saturation"]["nonlinear_force_at_max_current_N"] >= 2150
 
 

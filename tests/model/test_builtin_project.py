@@ -46,20 +46,18 @@ def test_every_leaf_requirement_has_a_criterion_and_a_verifier_and_every_require
 # over the uncontrolled MR suspension (< 5 % on every road); the failures reach the system
 # requirements they refine and the stakeholder need. (REQ-SYS-003, the off-state damping ratio
 # c / c_crit, is met since the optimizer reads (4.6)-(4.7) that way too.)
-# road holding on the 3.3 Hz sine under the clipped skyhook; the steel at 1.67 T (no geometry of the
-# envelope with the calibrated coil keeps it at 1.5 T once the network has leakage and distributed paths)
-SHORT_OF_TARGET = {"REQ-CMP-031", "REQ-CMP-003"}
+SHORT_OF_TARGET = {"REQ-CMP-031"}  # road holding on the 3.3 Hz sine under the clipped skyhook
 
 
 def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized):
     status = {v.id: v.status for v in optimized.verdicts}
     short = {v.id for v in optimized.verdicts if v.margin is not None and v.margin < 0}  # own criterion missed
     assert not any(s is Status.ERROR for s in status.values())
-    assert SHORT_OF_TARGET <= short
+    assert short == SHORT_OF_TARGET
     assert status["REQ-CMP-020"] is Status.PASS  # the network within 5 % of the field solution
     assert not short & {f"REQ-CMP-0{n}" for n in range(10, 16)}  # comfort: every road within its target
-    damper = [rid for rid in status if rid.startswith(("REQ-DMP", "REQ-CMP-00")) and rid != "REQ-CMP-003"]
-    assert damper and not short & set(damper)  # the damper meets every force, gap flux and envelope target
+    damper = [rid for rid in status if rid.startswith(("REQ-DMP", "REQ-CMP-00"))]
+    assert damper and not short & set(damper)  # the damper meets every force, flux and envelope target
     assert status["REQ-STK-002"] is Status.PASS and status["REQ-STK-001"] is Status.FAIL
     assert status["REQ-SYS-003"] is Status.PASS  # the off-state damping ratio the design realises
 

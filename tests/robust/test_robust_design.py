@@ -19,7 +19,7 @@ GEOMETRY = {"MRDamper.Geometry.Piston.radius": "piston_radius_m", "MRDamper.Geom
             "core_radius_m", "MRDamper.Geometry.Piston.pole_length": "pole_length_m",
             "MRDamper.Geometry.Gap.thickness": "gap_m", "MRDamper.Geometry.Cylinder.thickness": "cylinder_thickness_m"}
 PATHS = {"piston_radius": "R", "core_radius": "Rc", "pole_length": "L", "gap": "g", "cylinder_thickness": "t",
-         "rod_radius": "r"}
+         "coil_width": "z", "rod_radius": "r"}
 
 
 def _si(text: str) -> float:
@@ -68,15 +68,21 @@ def test_tightening_moves_every_limit_inward_by_its_shift() -> None:
         rd.tightened(problem, shifts | {"gap_m_bound": 1.0})
 
 
-def test_the_robust_design_meets_each_constraint_with_high_probability_where_the_optimum_does_not() -> None:
+def test_the_robust_design_meets_each_constraint_with_high_probability_but_the_package() -> None:
+    # with the network's leakage the 3-sigma problem has no design inside the 80 mm package (docs/robustness.md):
+    # the search returns the least violation, which keeps every other constraint at P >= 0.99
     design = rd.robust_design()
-    assert design.result.best.feasible  # on its tightened problem
-    assert min(design.pass_fraction.values()) >= 0.99, design.pass_fraction
+    violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
+    assert "outer_diameter_m" in violated
+    below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
+    assert below == {"outer_diameter_m"}, design.pass_fraction
     problem = optimization.saturation_aware_problem()
     spread = rd.sample_spread(rd.DEFAULT_TOLERANCES, 400, seed=7, max_current_a=2.0)
     optimum = rd.sampled_margins(optimization.optimized_geometry(), problem, spread)
+    robust = rd.sampled_margins(design.geometry, problem, spread)
     assert np.mean(optimum["outer_diameter_m"] >= 0.0) < 0.7  # it sits on the 80 mm package limit
-    assert optimization.outer_diameter(design.geometry) <= 80e-3 - 3 * 2 * rd.DEFAULT_TOLERANCES.cylinder_thickness_m
+    for name in ("off_state_force_N", "on_state_force_N", "steel_flux_density_T", "coil_current_density_A_per_mm2"):
+        assert np.mean(robust[name] >= 0.0) >= np.mean(optimum[name] >= 0.0)
 
 
 def test_the_generator_gives_every_geometry_value_in_metres() -> None:

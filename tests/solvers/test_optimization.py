@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -79,37 +81,39 @@ def test_a_current_above_two_amperes_is_rejected():
     assert info.value.element == "max_current_a"
 
 
-def test_saturation_aware_optimum_meets_every_constraint_but_the_steel_with_the_nonlinear_circuit():
-    # with the network's leakage and distributed steel paths (docs/fem.md) no geometry of the envelope
-    # with the calibrated coil (z 10 mm, 373 turns) reaches 2494 N with the steel at 1.5 T
+def test_saturation_aware_optimum_meets_every_requirement_with_the_nonlinear_circuit():
     result = opt.optimized_design()
     geo = result.geometry
     assert isinstance(geo, DamperGeometry)
     for name in DESIGN_VARIABLES:
         low, high = opt.DESIGN_ENVELOPE_M[name]
         assert low - 1e-15 <= getattr(geo, name) <= high + 1e-15
+    low, high = opt.COIL_WIDTH_ENVELOPE_M
+    assert low <= geo.coil_width_m <= high and geo.coil_width_m != thesis_geometry().coil_width_m  # z chosen
     # recompute the requirements independently of evaluate()
     off = valve.damper_force(geo, 0.0, 0.5, fluid=calibrated_fluid())
     on = valve.damper_force(geo, 2.0, 0.5, magnetic_model="nonlinear", fluid=calibrated_fluid())
     low, high = spring.realised_force_range(0.5)  # (4.6)-(4.7) as c / c_crit: 959 / 2494 N
-    assert low * (1 - 1e-9) <= off.total_n <= low * 1.05 * (1 + 1e-9)
+    assert low <= off.total_n <= low * 1.05 * (1 + 1e-9)
     assert on.total_n >= high
     assert 0.0 < on.gap_flux_density_t <= opt.MAX_GAP_FLUX_DENSITY_T
     densities = [abs(on.magnetic.link_flux_density_t[i]) for i in magnetic.STEEL_LINKS]
-    assert 1.5 < max(densities) < 1.8
-    violated = {name for name, margin in result.best.margins.items() if margin < -1e-9}
-    assert violated == {"steel_flux_density_T"}
-    assert {"steel_flux_density_T", "coil_current_density_A_per_mm2", "outer_diameter_m"} <= set(result.best.margins)
+    assert max(densities) <= 1.5  # with the network's leakage and distributed steel paths (docs/fem.md)
+    assert on.magnetic.saturated_links == ()
+    assert result.best.feasible, result.best.margins
+    assert {"steel_flux_density_T", "coil_current_density_A_per_mm2", "outer_diameter_m",
+            "coil_width_m_bound"} <= set(result.best.margins)
     assert opt.coil_current_density(geo, 2.0) <= opt.MAX_COIL_CURRENT_DENSITY_A_PER_M2 * (1 + 1e-9)
 
 
-def test_a_wider_coil_makes_the_saturation_aware_problem_feasible():
-    # the coil width is not a design variable yet: the search with a 20 mm coil window
-    base = thesis_geometry()
-    wide = base.replace(coil_width_m=2.0 * base.coil_width_m)
-    result = opt.optimize(wide, opt.saturation_aware_problem(), min_step=1e-4)
-    assert result.best.feasible, result.best.margins
-    assert result.best.steel_max_flux_density_t <= 1.5
+def test_the_calibrated_coil_width_leaves_the_saturation_aware_problem_infeasible():
+    # z fixed at the calibration's 10 mm (the thesis's search): with the network's leakage no geometry of
+    # the envelope reaches the on-state force with the steel at 1.5 T; the least violation is the steel
+    fixed = dataclasses.replace(opt.saturation_aware_problem(), coil_width_bounds_m=None)
+    result = opt.optimize(thesis_geometry(), fixed, min_step=1e-4)
+    violated = {name for name, margin in result.best.margins.items() if margin < -1e-9}
+    assert violated == {"steel_flux_density_T"}
+    assert 1.5 < result.best.steel_max_flux_density_t < 1.8
 
 
 def test_optimized_design_is_cached_and_deterministic():
