@@ -148,7 +148,7 @@ def optimization_summary() -> dict:
 
     def ev_dict(ev: optimization.Evaluation) -> dict:
         return {
-            "geometry_mm": {SYMBOLS[n]: getattr(ev.geometry, n) / MM for n in THESIS_DESIGN_M},
+            "geometry_mm": _lengths_mm(ev.geometry),
             "off_state_force_N": ev.off_state_force_n,
             "on_state_force_N": ev.on_state_force_n,
             "dynamic_range": ev.dynamic_range,
@@ -165,7 +165,8 @@ def optimization_summary() -> dict:
     return {
         "optimum": ev_dict(result.best),
         "optimum_report": design_report.design_report(result.geometry, aware),
-        "envelope_mm": {SYMBOLS[n]: [v / MM for v in aware.bounds[n]] for n in THESIS_DESIGN_M},
+        "envelope_mm": {**{SYMBOLS[n]: [v / MM for v in aware.bounds[n]] for n in THESIS_DESIGN_M},
+                        "z": [v / MM for v in optimization.COIL_WIDTH_ENVELOPE_M]},
         "thesis_geometry": ev_dict(thesis),
         "thesis_geometry_saturation_aware": ev_dict(thesis_aware),
         "thesis_box_optimum_linear": ev_dict(thesis_box.best),
@@ -181,10 +182,15 @@ def optimization_summary() -> dict:
         "pareto_front": [
             {"off_state_force_N": p.off_state_force_n, "on_state_force_N": p.on_state_force_n,
              "dynamic_range": p.dynamic_range,
-             "geometry_mm": {SYMBOLS[n]: getattr(p.geometry, n) / MM for n in THESIS_DESIGN_M}}
+             "geometry_mm": _lengths_mm(p.geometry)}
             for p in optimization.pareto_front()
         ],
     }
+
+
+def _lengths_mm(geometry: DamperGeometry) -> dict[str, float]:
+    """The design variables and the coil width z in mm, keyed by their thesis symbols."""
+    return {SYMBOLS[n]: getattr(geometry, n) / MM for n in (*THESIS_DESIGN_M, "coil_width_m")}
 
 
 def sensitivity_summary() -> dict:
