@@ -19,6 +19,56 @@ def _poly(coefficients: tuple[float, ...]) -> str:
     return " + ".join(terms).replace("+ -", "- ")
 
 
+#: the realizable cases of the built-in project (analyses/closed_loop.yaml) and the laws compared on them:
+#: label, controller, skyhook gain (N s/m; None: the model's Controller.skyhook_damping)
+SKY_CASES = ("AN-SKY-STEP", "AN-SKY-SINE", "AN-SKY-WHITE", "AN-SKY-UNIFORM", "AN-SKY-MIXED", "AN-SKY-ISO")
+LAWS = (("skyhook 2000", "skyhook", 2000.0), ("skyhook 4000", "skyhook", 4000.0),
+        ("skyhook K_d (the model's)", "skyhook", None), ("on-off skyhook", "skyhook-onoff", None),
+        ("groundhook", "groundhook", None))
+
+
+def _realizable_section() -> list[str]:
+    """The realizable laws on the designed damper of the ``optimized`` variant: the model's own
+    SemiActiveBenefit function on each realizable case's evaluated inputs, with the controller
+    (and the skyhook gain) changed."""
+    from mrdamper.verify.run import verify  # noqa: PLC0415 - the whole project, only for this section
+
+    run = verify(None, "optimized")
+    function = run.project.model.element("SemiActiveBenefit").function
+    head = " | ".join(label for label, _, _ in LAWS)
+    out = [
+        "## The realizable controllers on the designed damper (optimized variant)",
+        "",
+        "The cases AN-SKY-* of `analyses/closed_loop.yaml` simulate the damper designed in chapter 4",
+        "(PAR-DESIGNED-DAMPER) under a realizable law, against the same suspension at 0 A. Here each case's",
+        "evaluated inputs are run again with other laws (the model's `SemiActiveBenefit` function). The",
+        "resonance share is the uncontrolled Wk-weighted body acceleration's power below sqrt(2) f_body: the",
+        "requirements ask a comfort gain of 5 % where it is above 0.5 and no loss beyond 5 % elsewhere,",
+        "and no road-holding loss beyond 5 % on every road (REQ-CMP-010..015, REQ-CMP-030..035).",
+        "",
+        f"| road | resonance share | comfort gain %: {head} | road-holding gain %: {head} |",
+        "|---|---|" + "---|" * (2 * len(LAWS)),
+    ]
+    for case in SKY_CASES:
+        inputs = {record.parameter: record.value for record in run.evaluation.nodes[case].inputs}
+        results = []
+        for _, controller, gain in LAWS:
+            changes = {"controller": controller} | ({"skyhook_damping": gain} if gain is not None else {})
+            results.append(function(**{**inputs, **changes}).values)
+        share = results[2]["resonance_share"]
+        comfort = " | ".join(f"{r['comfort_gain_pct']:+.1f}" for r in results)
+        holding = " | ".join(f"{r['road_holding_gain_pct']:+.1f}" for r in results)
+        out.append(f"| {inputs['road']['kind']} | {share:.3f} | {comfort} | {holding} |")
+    gain = next(r.value for r in run.evaluation.nodes["AN-SKY-STEP"].inputs if r.parameter == "skyhook_damping")
+    out += [
+        "",
+        f"The model's skyhook gain is the PID's K_d ({gain:.0f} N s/m). Every law loses road holding on the 3.3 Hz",
+        "sine; a smaller gain loses less of it and gains less comfort where the body resonance is excited.",
+        "",
+    ]
+    return out
+
+
 def generate() -> str:
     """The Markdown report (deterministic: seeded roads, fixed design)."""
     summary = thesis_plant.thesis_transfer_function()
@@ -127,5 +177,6 @@ def generate() -> str:
         "large, leaving no headroom. The thesis's Table 8.4 improvements are therefore those of "
         "an active suspension, not of the MR damper it designs.",
         "",
+        *_realizable_section(),
     ]
     return "\n".join(out)
