@@ -36,12 +36,12 @@ def _current_for_force(required_force: float, velocity: float, viscosity: float,
     return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid)}
 
 
-def _designed_damper_law(velocity: float, current: float, **design: float | str) -> dict[str, float]:
-    # (4.29) is linear in the flow rate: c = F_eta / v exactly; F_tau at half and full current, same magnetics
+def _designed_damper_law(force_off: float, force_full: float, velocity: float, current: float,
+                         **design: float | str) -> dict[str, float]:
+    # (4.29) is linear in the flow rate: c = F_off / v exactly; F_tau at half current by the same magnetics as at full
     half = saturated_force(**design, current=current / 2.0, velocity=velocity)["force"]
-    full = saturated_force(**design, current=current, velocity=velocity)["force"]
-    off = saturated_force(**design, current=0.0, velocity=velocity)["force"]
-    return {"viscous_damping": off / velocity, "field_force_half": half - off, "field_force_full": full - off}
+    return {"viscous_damping": force_off / velocity, "field_force_half": half - force_off,
+            "field_force_full": force_full - force_off}
 
 
 def constraints() -> list[ConstraintBlock]:
@@ -58,9 +58,9 @@ def constraints() -> list[ConstraintBlock]:
                    outputs={"current": "A"},
                    equation="smallest I with F_total(I, v) >= F_required, B-H circuit (4.11)-(4.31)"),
         constraint("DesignedDamperLaw", _designed_damper_law, name="Force law of the designed damper",
-                   inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
-                           "current": "A", "velocity": "m/s", "saturation": "T",
-                           "magnetics": text_input("magnetics", MAGNETICS)},
+                   inputs={"force_off": "N", "force_full": "N", **GEOMETRY_UNITS, "turns": "", "rod_radius": "m",
+                           "viscosity": "Pa*s", "yield_scale": "", "current": "A", "velocity": "m/s",
+                           "saturation": "T", "magnetics": text_input("magnetics", MAGNETICS)},
                    outputs={"viscous_damping": "N*s/m", "field_force_half": "N", "field_force_full": "N"},
                    equation="F = c xdot + F_tau(I) tanh(xdot / w): c = F(0 A, v) / v (4.29); "
                             "F_tau(I) = F(I, v) - F(0 A, v) at I/2 and I (4.30)-(4.31)"),
@@ -81,5 +81,5 @@ def usages() -> list[ConstraintUsage]:
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
             turns="MRDamper.Electromagnet.Coil.turns", **GEOMETRY),
         use("PAR-DESIGNED-DAMPER", "DesignedDamperLaw", "MRDamper", name="force law of the designed damper",
-            **SATURATED_FORCE_BINDINGS),
+            force_off="PAR-FORCE-OFF.force", force_full="PAR-FORCE-SAT-ON.force", **SATURATED_FORCE_BINDINGS),
     ]

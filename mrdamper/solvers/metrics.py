@@ -192,27 +192,30 @@ def improvement_pct(baseline: float, candidate: float) -> float:
     return 100.0 * (baseline - candidate) / abs(baseline)
 
 
-def weighted_rms_accel(t: np.ndarray, accel: np.ndarray) -> float:
-    """ISO 2631-1 Wk-weighted RMS acceleration (m/s^2) of a uniformly sampled series."""
+def wk_weighted(t: np.ndarray, accel: np.ndarray) -> np.ndarray:
+    """The ISO 2631-1 Wk-weighted series (m/s^2) of a uniformly sampled acceleration on the grid t (s)."""
     t, a = _arr("t", t), _arr("accel", accel)
     dt = float(np.mean(np.diff(t)))
     from scipy import signal  # noqa: PLC0415 - about 1 s to import, only a few metrics use it
-    weighted = signal.sosfilt(wk_filter(1.0 / dt), a)
-    return rms(weighted)
+    return signal.sosfilt(wk_filter(1.0 / dt), a)
+
+
+def weighted_rms_accel(t: np.ndarray, accel: np.ndarray) -> float:
+    """ISO 2631-1 Wk-weighted RMS acceleration (m/s^2) of a uniformly sampled series."""
+    return rms(wk_weighted(t, accel))
 
 
 def weighted_band_share(t: np.ndarray, accel: np.ndarray, below_hz: float) -> float:
     """The share (0-1) of the ISO 2631-1 Wk-weighted acceleration's power at frequencies below
     ``below_hz`` (Hz), from the one-sided spectrum of the uniformly sampled series (Parseval)."""
-    t, a = _arr("t", t), _arr("accel", accel)
-    dt = float(np.mean(np.diff(t)))
-    from scipy import signal  # noqa: PLC0415 - about 1 s to import, only a few metrics use it
-    spectrum = np.abs(np.fft.rfft(signal.sosfilt(wk_filter(1.0 / dt), a))) ** 2
+    weighted = wk_weighted(t, accel)
+    spectrum = np.abs(np.fft.rfft(weighted)) ** 2
     spectrum[1:] *= 2.0  # one-sided: every bin but DC stands for two
     total = float(np.sum(spectrum))
     if total == 0.0:
         raise ParameterError("the weighted acceleration is zero", element="accel")
-    return float(np.sum(spectrum[np.fft.rfftfreq(a.size, dt) < below_hz]) / total)
+    frequencies = np.fft.rfftfreq(weighted.size, float(np.mean(np.diff(t))))
+    return float(np.sum(spectrum[frequencies < below_hz]) / total)
 
 
 def wk_gain(f_hz: np.ndarray) -> np.ndarray:
