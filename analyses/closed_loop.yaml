@@ -1,6 +1,7 @@
 # Closed-loop cases (thesis chapters 5-6). pid: the thesis's ideal force actuator on the Bouc-Wen
-# quarter car (Table 2.4 damper). skyhook: the realizable controller, clipped continuous skyhook
-# through the inverse model of the damper designed in chapter 4 (its force law from the design,
+# quarter car (Table 2.4 damper). skyhook-lowpass: the realizable controller, clipped continuous
+# skyhook on the body velocity low-passed at the transmissibility crossover sqrt(2) f_body
+# (PAR-SKYHOOK-BAND), through the inverse model of the damper designed in chapter 4 (its force law from the design,
 # PAR-DESIGNED-DAMPER; current 0-2 A, dissipative forces only, 5 ms lag), judged against the same
 # suspension left uncontrolled at 0 A (SemiActiveBenefit). The designed PID gains, the designed
 # damper's force law and its on-state force are bound by the constraint blocks' defaults.
@@ -14,9 +15,9 @@ analyses:
     constants: {controller: pid}
     verifies: [REQ-SYS-013, REQ-SYS-019]
   - id: AN-SKY-STEP
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the 75 mm step
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the 75 mm step
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.Step}
     verifies: [REQ-CMP-010, REQ-CMP-030]
   - id: AN-PID-SINE
@@ -25,9 +26,9 @@ analyses:
     bindings: {road: Road.Sine}
     verifies: [REQ-SYS-014]
   - id: AN-SKY-SINE
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the 75 mm, 20.8 rad/s sine
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the 75 mm, 20.8 rad/s sine
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.Sine}
     verifies: [REQ-CMP-011, REQ-CMP-031]
   - id: AN-PID-WHITE
@@ -36,9 +37,9 @@ analyses:
     bindings: {road: Road.WhiteNoise}
     verifies: [REQ-SYS-015]
   - id: AN-SKY-WHITE
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the white-noise road
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the white-noise road
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.WhiteNoise}
     verifies: [REQ-CMP-012, REQ-CMP-032]
   - id: AN-PID-UNIFORM
@@ -47,9 +48,9 @@ analyses:
     bindings: {road: Road.Uniform}
     verifies: [REQ-SYS-016]
   - id: AN-SKY-UNIFORM
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the uniform random road
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the uniform random road
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.Uniform}
     verifies: [REQ-CMP-013, REQ-CMP-033]
   - id: AN-PID-MIXED
@@ -58,9 +59,9 @@ analyses:
     bindings: {road: Road.Mixed}
     verifies: [REQ-SYS-017]
   - id: AN-SKY-MIXED
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the mixed sine and uniform road
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the mixed sine and uniform road
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.Mixed}
     verifies: [REQ-CMP-014, REQ-CMP-034]
   - id: AN-PID-ISO
@@ -69,8 +70,8 @@ analyses:
     bindings: {road: Road.Iso8608}
     verifies: [REQ-SYS-018]
   - id: AN-SKY-ISO
-    name: clipped skyhook through the designed damper against the uncontrolled suspension on the ISO 8608 class C road
+    name: band-limited skyhook through the designed damper against the uncontrolled suspension on the ISO 8608 class C road
     type: SemiActiveBenefit
-    constants: {controller: skyhook}
+    constants: {controller: skyhook-lowpass}
     bindings: {road: Road.Iso8608}
     verifies: [REQ-CMP-015, REQ-CMP-035]

@@ -5,7 +5,8 @@ linearization and then simulated on the nonlinear model, as an ideal force actua
 thesis's setting). The realizable controllers (``SemiActiveBenefit``: current 0-2 A,
 dissipative only) drive the damper designed in chapter 4, not the identified Bouc-Wen damper
 of Table 2.4: its force law comes from the design (PAR-DESIGNED-DAMPER, model/realised.py), so
-their verdicts answer for the geometry, the fluid and the coil.
+their verdicts answer for the geometry, the fluid and the coil. The band-limited skyhook's
+low-pass corner is designed on the car (PAR-SKYHOOK-BAND: the transmissibility crossover).
 """
 
 from __future__ import annotations
@@ -13,6 +14,7 @@ from __future__ import annotations
 import math
 
 from mrdamper.solvers import control_study, dampers, linearize, metrics, pid, semi_active
+from mrdamper.solvers.car import transmissibility_crossover_hz
 from mrdamper.solvers.quarter_car import QuarterCarParams
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage, Outcome
 
@@ -91,12 +93,13 @@ def _closed_loop(road: dict[str, float | str], damper: dict[str, float | str], c
 
 # the designed damper's force law (PAR-DESIGNED-DAMPER, model/realised.py): what the realizable cases simulate
 DESIGNED_DAMPER_INPUTS = {"viscous_damping": "N*s/m", "field_force_half": "N", "field_force_full": "N",
-                          "law_current": "A", "pre_yield_velocity": "m/s"}
+                          "law_current": "A", "pre_yield_velocity": "m/s", "skyhook_corner": "Hz"}
 DESIGNED_DAMPER_BINDINGS = {"viscous_damping": "PAR-DESIGNED-DAMPER.viscous_damping",
                             "field_force_half": "PAR-DESIGNED-DAMPER.field_force_half",
                             "field_force_full": "PAR-DESIGNED-DAMPER.field_force_full",
                             "law_current": "MRDamper.Electromagnet.Coil.max_current",
-                            "pre_yield_velocity": "MRDamper.pre_yield_velocity"}
+                            "pre_yield_velocity": "MRDamper.pre_yield_velocity",
+                            "skyhook_corner": "PAR-SKYHOOK-BAND.corner"}
 REALIZABLE = tuple(c for c in semi_active.CONTROLLER_NAMES if c not in ("none", "pid", "lqr"))
 BENEFIT_OUTPUTS = {"comfort_gain_pct": "percent", "road_holding_gain_pct": "percent", "peak_current": "A",
                    "weighted_rms_accel": "m/s^2", "rms_tire_load": "N", "resonance_share": ""}
@@ -108,8 +111,9 @@ def _rms_tire_load(response: object, tire_stiffness: float) -> float:
 
 def _semi_active_benefit(road: dict[str, float | str], controller: str, duration: float, dt: float, max_force: float,
                          viscous_damping: float, field_force_half: float, field_force_full: float,
-                         law_current: float, pre_yield_velocity: float, **car: float) -> Outcome:
-    settings = _split_settings(car)
+                         law_current: float, pre_yield_velocity: float, skyhook_corner: float,
+                         **car: float) -> Outcome:
+    settings = _split_settings(car) | {"skyhook_corner_hz": skyhook_corner}
     # the law's forces are the coil's at law_current; the driver commands volts_per_amp V per A of it
     damper = dampers.designed_damper(viscous_damping, field_force_half, field_force_full,
                                      law_current * settings["volts_per_amp"],
@@ -127,13 +131,17 @@ def _semi_active_benefit(road: dict[str, float | str], controller: str, duration
               "rms_tire_load": tire_load,
               # above sqrt(2) f_body more damping transmits more: a dissipative force gains comfort only below
               "resonance_share": metrics.weighted_band_share(uncontrolled.t, uncontrolled.sprung_accel,
-                                                             math.sqrt(2.0 * car["spring_stiffness"] / car["sprung_mass"])
-                                                             / (2.0 * math.pi))}
+                                                             transmissibility_crossover_hz(common["car"]))}
     series = {"t": response.t, "sprung_accel_m_s2": response.sprung_accel,
               "uncontrolled_sprung_accel_m_s2": uncontrolled.sprung_accel,
               "tire_load_N": car["tire_stiffness"] * response.tire_deflection,
               "damper_force_N": response.damper_force}
     return Outcome(values=values, series=series)
+
+
+def _skyhook_band(sprung_mass: float, spring_stiffness: float) -> dict[str, float]:
+    car = QuarterCarParams(sprung_mass_kg=sprung_mass, spring_stiffness_n_per_m=spring_stiffness)
+    return {"corner": transmissibility_crossover_hz(car)}
 
 
 def constraints() -> list[ConstraintBlock]:
@@ -145,6 +153,10 @@ def constraints() -> list[ConstraintBlock]:
                    outputs={"kp": "N/m", "ki": "N/(m*s)", "kd": "N*s/m", "max_real_pole": "1/s",
                             "phase_margin": "deg"},
                    equation="u = Kp e + Ki int e + Kd de/dt (5.1); closed loop (5.13)-(5.15)"),
+        constraint("SkyhookBand", _skyhook_band, name="Band of the band-limited skyhook",
+                   inputs={"sprung_mass": "kg", "spring_stiffness": "N/m"}, outputs={"corner": "Hz"},
+                   equation="f_c = sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi: the body transmissibility "
+                            "crosses 1 there for every damping ratio (Karnopp, Crosby and Harwood 1974)"),
         constraint("ClosedLoopResponse", _closed_loop, name="Closed-loop Bouc-Wen quarter car",
                    inputs=CLOSED_LOOP_INPUTS, outputs=CLOSED_LOOP_OUTPUTS, defaults=CLOSED_LOOP_DEFAULTS,
                    requires=("dt < duration",),
@@ -174,4 +186,8 @@ def usages() -> list[ConstraintUsage]:
         use("PAR-PID-DESIGN", "PidDesign", "Controller", name="PID gains",
             constants={"settling_limit": "5 s"}, force_limit="PAR-FORCE-SAT-ON.force", damper=MR_DAMPER,
             **CAR_BINDINGS),
+        use("PAR-SKYHOOK-BAND", "SkyhookBand", "Controller", name="Skyhook band",
+            doc="the low-pass corner of the band-limited skyhook: it damps the body where damping lowers "
+                "its transmissibility and asks for little above",
+            sprung_mass="QuarterCar.SprungMass.mass", spring_stiffness="QuarterCar.Spring.stiffness"),
     ]

@@ -52,7 +52,7 @@ requirements:
     criterion: "PAR-ENVELOPE.coil_current_density <= 12 A/mm^2"
   - id: REQ-CMP-010
     name: Realizable ride comfort, step
-    text: On the 75 mm step the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall lower the ISO 2631-1 Wk-weighted RMS body acceleration by at least 5 % against the same suspension left uncontrolled (0 A).
+    text: On the 75 mm step the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall lower the ISO 2631-1 Wk-weighted RMS body acceleration by at least 5 % against the same suspension left uncontrolled (0 A).
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), Vibration control using semi-active force generators, J. Eng. Ind. 96(2) 619-626; amount stated here as half the 10 % of REQ-SYS-013
     rationale: The 75 mm step excites mainly the body resonance (AN-SKY-STEP.resonance_share above 0.5; most of the uncontrolled weighted body acceleration lies below sqrt(2) f_body), the band where a dissipative force can calm the body; the amount is half the 10 % the ideal PID must reach (REQ-SYS-013), an active force actuator
     derived_from: [REQ-SYS-013]
@@ -61,7 +61,7 @@ requirements:
     criterion: "AN-SKY-STEP.comfort_gain_pct >= 5 percent"
   - id: REQ-CMP-011
     name: Realizable ride comfort, sine
-    text: On the 75 mm, 20.8 rad/s sine road the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
+    text: On the 75 mm, 20.8 rad/s sine road the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), J. Eng. Ind. 96(2) 619-626 (skyhook; transmissibility above sqrt(2) f_n); thesis 4.3 (5 % tolerance)
     rationale: The 75 mm, 20.8 rad/s sine road excites the body mostly above sqrt(2) f_body (AN-SKY-SINE.resonance_share below 0.5), where every damping force transmits more road motion than the softest setting (the transmissibility curves of all damping ratios cross at sqrt(2) f_n) and the clipped law must stay soft whenever the ideal skyhook force would inject energy; there is little for a dissipative controller to gain, so the requirement bounds the loss by the 5 % design tolerance of thesis 4.3 instead of asking for a gain
     derived_from: [REQ-SYS-014]
@@ -70,7 +70,7 @@ requirements:
     criterion: "AN-SKY-SINE.comfort_gain_pct >= -5 percent"
   - id: REQ-CMP-012
     name: Realizable ride comfort, white-noise
-    text: On the white-noise road the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
+    text: On the white-noise road the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), J. Eng. Ind. 96(2) 619-626 (skyhook; transmissibility above sqrt(2) f_n); thesis 4.3 (5 % tolerance)
     rationale: The white-noise road excites the body mostly above sqrt(2) f_body (AN-SKY-WHITE.resonance_share below 0.5), where every damping force transmits more road motion than the softest setting (the transmissibility curves of all damping ratios cross at sqrt(2) f_n) and the clipped law must stay soft whenever the ideal skyhook force would inject energy; there is little for a dissipative controller to gain, so the requirement bounds the loss by the 5 % design tolerance of thesis 4.3 instead of asking for a gain
     derived_from: [REQ-SYS-015]
@@ -79,7 +79,7 @@ requirements:
     criterion: "AN-SKY-WHITE.comfort_gain_pct >= -5 percent"
   - id: REQ-CMP-013
     name: Realizable ride comfort, uniform
-    text: On the uniform random road the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
+    text: On the uniform random road the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), J. Eng. Ind. 96(2) 619-626 (skyhook; transmissibility above sqrt(2) f_n); thesis 4.3 (5 % tolerance)
     rationale: The uniform random road excites the body mostly above sqrt(2) f_body (AN-SKY-UNIFORM.resonance_share below 0.5), where every damping force transmits more road motion than the softest setting (the transmissibility curves of all damping ratios cross at sqrt(2) f_n) and the clipped law must stay soft whenever the ideal skyhook force would inject energy; there is little for a dissipative controller to gain, so the requirement bounds the loss by the 5 % design tolerance of thesis 4.3 instead of asking for a gain
     derived_from: [REQ-SYS-016]
@@ -88,7 +88,7 @@ requirements:
     criterion: "AN-SKY-UNIFORM.comfort_gain_pct >= -5 percent"
   - id: REQ-CMP-014
     name: Realizable ride comfort, mixed
-    text: On the mixed sine and uniform road the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
+    text: On the mixed sine and uniform road the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall not raise the ISO 2631-1 Wk-weighted RMS body acceleration by more than 5 % against the same suspension left uncontrolled (0 A); comfort gain at least -5 %.
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), J. Eng. Ind. 96(2) 619-626 (skyhook; transmissibility above sqrt(2) f_n); thesis 4.3 (5 % tolerance)
     rationale: The mixed sine and uniform road excites the body mostly above sqrt(2) f_body (AN-SKY-MIXED.resonance_share below 0.5), where every damping force transmits more road motion than the softest setting (the transmissibility curves of all damping ratios cross at sqrt(2) f_n) and the clipped law must stay soft whenever the ideal skyhook force would inject energy; there is little for a dissipative controller to gain, so the requirement bounds the loss by the 5 % design tolerance of thesis 4.3 instead of asking for a gain
     derived_from: [REQ-SYS-017]
@@ -97,7 +97,7 @@ requirements:
     criterion: "AN-SKY-MIXED.comfort_gain_pct >= -5 percent"
   - id: REQ-CMP-015
     name: Realizable ride comfort, ISO 8608 C
-    text: On the ISO 8608 class C road the realizable semi-active controller (clipped continuous skyhook through the inverse model of the designed damper, 0-2 A, dissipative only) shall lower the ISO 2631-1 Wk-weighted RMS body acceleration by at least 5 % against the same suspension left uncontrolled (0 A).
+    text: On the ISO 8608 class C road the realizable semi-active controller (clipped continuous skyhook on the body velocity low-passed at sqrt(2) f_body, through the inverse model of the designed damper, 0-2 A, dissipative only) shall lower the ISO 2631-1 Wk-weighted RMS body acceleration by at least 5 % against the same suspension left uncontrolled (0 A).
     source: ISO 2631-1:1997 (Wk weighting); Karnopp, Crosby & Harwood (1974), Vibration control using semi-active force generators, J. Eng. Ind. 96(2) 619-626; amount stated here as half the 10 % of REQ-SYS-018
     rationale: The ISO 8608 class C road excites mainly the body resonance (AN-SKY-ISO.resonance_share above 0.5; most of the uncontrolled weighted body acceleration lies below sqrt(2) f_body), the band where a dissipative force can calm the body; the amount is half the 10 % the ideal PID must reach (REQ-SYS-018), an active force actuator
     derived_from: [REQ-SYS-018]

@@ -83,6 +83,8 @@ hold:
   # damper built and every load then runs those gains (the closed-loop cases still see the
   # sampled car and damper). Redesigning it per sample would study another question, at 3x the cost.
   - PAR-PID-DESIGN
+  # the band-limited skyhook's corner likewise: set once for the nominal car, whatever the load
+  - PAR-SKYHOOK-BAND
 targets:
   # the design's own requirements: force window, flux densities, envelope, package, coil
   REQ-DMP-001: 0.99

@@ -23,8 +23,8 @@ def _poly(coefficients: tuple[float, ...]) -> str:
 #: label, controller, skyhook gain (N s/m; None: the model's Controller.skyhook_damping)
 SKY_CASES = ("AN-SKY-STEP", "AN-SKY-SINE", "AN-SKY-WHITE", "AN-SKY-UNIFORM", "AN-SKY-MIXED", "AN-SKY-ISO")
 LAWS = (("skyhook 2000", "skyhook", 2000.0), ("skyhook 4000", "skyhook", 4000.0),
-        ("skyhook K_d (the model's)", "skyhook", None), ("on-off skyhook", "skyhook-onoff", None),
-        ("groundhook", "groundhook", None))
+        ("skyhook K_d", "skyhook", None), ("band-limited skyhook K_d (the model's)", "skyhook-lowpass", None),
+        ("on-off skyhook", "skyhook-onoff", None), ("groundhook", "groundhook", None))
 
 
 def _realizable_section() -> list[str]:
@@ -59,11 +59,15 @@ def _realizable_section() -> list[str]:
         comfort = " | ".join(f"{r['comfort_gain_pct']:+.1f}" for r in results)
         holding = " | ".join(f"{r['road_holding_gain_pct']:+.1f}" for r in results)
         out.append(f"| {inputs['road']['kind']} | {share:.3f} | {comfort} | {holding} |")
-    gain = next(r.value for r in run.evaluation.nodes["AN-SKY-STEP"].inputs if r.parameter == "skyhook_damping")
+    step = {r.parameter: r.value for r in run.evaluation.nodes["AN-SKY-STEP"].inputs}
     out += [
         "",
-        f"The model's skyhook gain is the PID's K_d ({gain:.0f} N s/m). Every law loses road holding on the 3.3 Hz",
-        "sine; a smaller gain loses less of it and gains less comfort where the body resonance is excited.",
+        f"The model's skyhook gain is the PID's K_d ({step['skyhook_damping']:.0f} N s/m). Every law but the band-limited",
+        "skyhook loses road holding on the 3.3 Hz sine; on the raw body velocity a smaller gain loses less of it",
+        "and gains less comfort where the body resonance is excited. The model's law (AN-SKY-*) is the band-limited skyhook: the same",
+        f"gain on the body velocity through a first-order low-pass at {step['skyhook_corner']:.3f} Hz, the car's",
+        "transmissibility crossover sqrt(2) f_body (PAR-SKYHOOK-BAND), so that it asks for damping where damping",
+        "lowers the body's transmissibility and for little above it.",
         "",
     ]
     return out

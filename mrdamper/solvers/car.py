@@ -7,6 +7,7 @@ domain and doc (:func:`declared_parameters`).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields, replace
 
 import numpy as np
@@ -68,6 +69,14 @@ class QuarterCarParams:
 
 
 THESIS_CAR = QuarterCarParams()
+
+
+def transmissibility_crossover_hz(car: QuarterCarParams) -> float:
+    """sqrt(2) f_body in Hz, f_body = sqrt(ks / ms) / 2 pi: where the body's transmissibility on
+    its suspension, |T| = sqrt((1 + (2 zeta r)^2) / ((1 - r^2)^2 + (2 zeta r)^2)), crosses 1 for
+    every damping ratio zeta (r = sqrt(2)); above it, more damping transmits more (Karnopp, Crosby
+    and Harwood 1974), so a damping force gains comfort only below it."""
+    return math.sqrt(2.0 * car.spring_stiffness_n_per_m / car.sprung_mass_kg) / (2.0 * math.pi)
 
 
 def declared_parameters() -> dict[str, Parameter]:

@@ -1,4 +1,4 @@
-"""The force-demand laws of the semi-active controllers: skyhook, groundhook and LQR, each a
+"""The force-demand laws of the semi-active controllers: skyhook (also band-limited), groundhook and LQR, each a
 callable ``law(t, state) -> U_c`` (N, on the body) with its compiled form for the kernel.
 
 The state is the kernel's: [z_s, zdot_s, z_u, zdot_u, damper internal states...] (m, m/s).
@@ -7,6 +7,7 @@ The state is the kernel's: [z_s, zdot_s, z_u, zdot_u, damper internal states...]
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -48,6 +49,43 @@ class SkyhookLaw:
     def compiled(self, road: object) -> tuple[str, np.ndarray]:
         """The kernel form of the law: its name and its gain entry c_sky (N s/m)."""
         return "skyhook", law_entries({_k.P_SKY: self.c_sky_ns_per_m})
+
+
+class LowPassSkyhookLaw:
+    """U_c = -c_sky y, y the body velocity zdot_s through a first-order low-pass of corner
+    ``corner_hz`` (Hz): the skyhook made frequency-selective, so that it asks for damping where
+    damping lowers the body's transmissibility (below sqrt(2) f_body) and little above, where
+    every damping force transmits more (:func:`mrdamper.solvers.car.transmissibility_crossover_hz`).
+
+    Sampled at the controller's instants t_k: y_0 = zdot_s(t_0) and
+    y_k = y_{k-1} + (1 - exp(-w_c (t_k - t_{k-1}))) (zdot_s(t_k) - y_{k-1}), w_c = 2 pi corner_hz;
+    the compiled kernel runs the same recursion. c_sky in N s/m.
+    """
+
+    def __init__(self, c_sky_ns_per_m: float, corner_hz: float) -> None:
+        if not np.isfinite(corner_hz) or corner_hz <= 0.0:
+            raise ParameterError(f"must be a positive frequency in Hz, got {corner_hz!r}", element="corner_hz")
+        self.c_sky_ns_per_m = c_sky_ns_per_m
+        self.corner_rad_per_s = 2.0 * math.pi * corner_hz
+        self.reset()
+
+    def reset(self) -> None:
+        """Forget the filter's state before a new run."""
+        self._t: float | None = None
+        self._y = 0.0
+
+    def __call__(self, t: float, state: np.ndarray) -> float:
+        velocity = float(state[VS])
+        if self._t is None:
+            self._y = velocity
+        else:
+            self._y += (1.0 - math.exp(-self.corner_rad_per_s * (t - self._t))) * (velocity - self._y)
+        self._t = t
+        return -self.c_sky_ns_per_m * self._y
+
+    def compiled(self, road: object) -> tuple[str, np.ndarray]:
+        """The kernel form: its name, the gain c_sky (N s/m) and the corner w_c (rad/s)."""
+        return "skyhook-lowpass", law_entries({_k.P_SKY: self.c_sky_ns_per_m, _k.P_SKY_CORNER: self.corner_rad_per_s})
 
 
 @dataclass(frozen=True)

@@ -41,7 +41,8 @@ from mrdamper.solvers.semi_active import (
 STUDY_DURATION_S = 10.0
 STUDY_DT_S = 1e-3
 STUDY_CONTROLLERS = CONTROLLER_NAMES
-CONTROLLER_SETTINGS = ("lag_s", "skyhook_ns_per_m", "groundhook_ns_per_m", "max_current_a", "volts_per_amp")
+CONTROLLER_SETTINGS = ("lag_s", "skyhook_ns_per_m", "groundhook_ns_per_m", "skyhook_corner_hz", "max_current_a",
+                       "volts_per_amp")
 
 @dataclass(frozen=True)
 class StudyRow:

@@ -18,7 +18,7 @@ actuator's inverse model are sampled once per step at the step's start (zero-ord
 exactly like the per-step Python path of :mod:`mrdamper.solvers.semi_active`, their
 reference. Controller vector (:data:`CONTROLLER_SIZE` floats, unused entries 0), indices
 ``P_*``: PID gains K_p (N/m), K_i (N/(m s)), K_d (N s/m); skyhook and groundhook gains
-(N s/m); the LQR gain K on [z_s - r, zdot_s, z_u - r, zdot_u, d0]; the actuator's largest
+(N s/m); the band-limited skyhook's low-pass corner (rad/s); the LQR gain K on [z_s - r, zdot_s, z_u - r, zdot_u, d0]; the actuator's largest
 command (V), volts per amp (V/A) and force cap (N); the damper's own command (V) for
 ``none`` and the ideal ``pid``. Recorded channels: :data:`CHANNELS` (states, sprung
 acceleration m/s^2, damper force N, actuator force U_c N, damper command V, current A, the
@@ -59,11 +59,12 @@ CHANNELS = (
 )
 CONTROLLER_CODES = {
     "none": 0, "pid": 1, "pid-mr": 2, "skyhook": 3, "skyhook-onoff": 4, "groundhook": 5,
-    "groundhook-onoff": 6, "lqr": 7,
+    "groundhook-onoff": 6, "lqr": 7, "skyhook-lowpass": 8,
 }
 P_KP, P_KI, P_KD, P_SKY, P_GROUND, P_LQR = 0, 1, 2, 3, 4, 5  # P_LQR .. P_LQR + 4: the LQR gain
 P_VMAX, P_VOLTS_PER_AMP, P_FORCE_CAP, P_OWN_COMMAND = 10, 11, 12, 13
-CONTROLLER_SIZE = 14
+P_SKY_CORNER = 14
+CONTROLLER_SIZE = 15
 DELIVERED, LIMITED, REFUSED = 0, 1, 2  # demand met / cut by range or cap / would inject energy
 
 
@@ -299,7 +300,8 @@ def mr_command(wanted, x, kind, dp, v_max, force_cap):  # noqa: ANN001, ANN201
 def control(ck, cp, kind, dp, x, r, t, t_prev, pid):  # noqa: ANN001, ANN201, PLR0913
     """One controller sample at time t (s) with reference r (m): (U_c N, command V, demand N,
     current A, increment N, commanded damper force N, status). ``pid`` = [integral of the
-    error (m s), last error (m)], updated; ``t_prev`` < 0 on the first sample."""
+    error (m s), last error (m)] of the PID, or [low-passed zdot_s (m/s), unused] of the
+    band-limited skyhook, updated; ``t_prev`` < 0 on the first sample."""
     if ck == 0:
         return 0.0, cp[P_OWN_COMMAND], 0.0, 0.0, 0.0, 0.0, DELIVERED
     if ck == 4 or ck == 6:  # on-off: full current when the damper force helps, else 0 A
@@ -318,6 +320,12 @@ def control(ck, cp, kind, dp, x, r, t, t_prev, pid):  # noqa: ANN001, ANN201, PL
             return demand, cp[P_OWN_COMMAND], demand, 0.0, -demand, demand, DELIVERED
     elif ck == 3:
         demand = -cp[P_SKY] * x[1]  # a damper to the sky on the body
+    elif ck == 8:  # the same on zdot_s through a first-order low-pass, held between samples
+        if t_prev < 0.0:
+            pid[0] = x[1]
+        else:
+            pid[0] += (1.0 - math.exp(-cp[P_SKY_CORNER] * (t - t_prev))) * (x[1] - pid[0])
+        demand = -cp[P_SKY] * pid[0]
     elif ck == 5:
         demand = cp[P_GROUND] * x[3]  # -U_c on the wheel: a damper to the ground
     else:  # LQR: U_c = -K [z_s - r, zdot_s, z_u - r, zdot_u, d0]

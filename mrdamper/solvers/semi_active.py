@@ -25,8 +25,8 @@ The realizable actuator (:class:`MrActuator`):
    force, 2184 N at 2 A and 0.5 m/s.
 
 Controllers: ideal PID (force actuator, thesis chapter 6), PID through the MR actuator
-(``pid-mr``), skyhook and groundhook (continuous through the inverse model, and on-off),
-LQR on the linearised model (thesis 8.2, future scope) through the MR actuator.
+(``pid-mr``), skyhook and groundhook (continuous through the inverse model, and on-off), the
+band-limited skyhook (``skyhook-lowpass``: the continuous skyhook on the low-passed body velocity), LQR on the linearised model (thesis 8.2, future scope) through the MR actuator.
 
 Every controller here also has a compiled form (``compiled(road)``, ``receive``; see
 :mod:`mrdamper.solvers.closed_loop_kernel`): the same law written once more inside the
@@ -47,6 +47,7 @@ import numpy as np
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import dampers
 from mrdamper.solvers import integrators as _k
+from mrdamper.solvers.car import transmissibility_crossover_hz
 from mrdamper.solvers.closed_loop_kernel import actuator_vector, open_loop_vector
 from mrdamper.solvers.control_laws import (
     VS,
@@ -55,6 +56,7 @@ from mrdamper.solvers.control_laws import (
     ZU,
     Y,
     GroundhookLaw,
+    LowPassSkyhookLaw,
     LqrLaw,
     SkyhookLaw,
     elevation_of,
@@ -72,7 +74,8 @@ MAX_FORCE_N = 2184.0  # chapter 4, 2183.6 N at 2 A, 0.5 m/s
 DEFAULT_LAG_S = 0.005  # section 2.3, response time below 5 ms
 DEFAULT_SKYHOOK_NS_PER_M = 8749.0  # the PID's K_d: the same body damping as the PID
 DEFAULT_GROUNDHOOK_NS_PER_M = 4400.0  # C0a of Table 2.4
-CONTROLLER_NAMES = ("none", "pid", "pid-mr", "skyhook", "skyhook-onoff", "groundhook", "groundhook-onoff", "lqr")
+CONTROLLER_NAMES = ("none", "pid", "pid-mr", "skyhook", "skyhook-onoff", "skyhook-lowpass", "groundhook",
+                    "groundhook-onoff", "lqr")
 
 
 
@@ -373,6 +376,7 @@ def build_controller(
     gains: PidGains | None = None,
     skyhook_ns_per_m: float = DEFAULT_SKYHOOK_NS_PER_M,
     groundhook_ns_per_m: float = DEFAULT_GROUNDHOOK_NS_PER_M,
+    skyhook_corner_hz: float | None = None,
     max_force_n: float = MAX_FORCE_N,
     max_current_a: float = MAX_CURRENT_A,
     volts_per_amp: float = VOLTS_PER_AMP,
@@ -383,7 +387,9 @@ def build_controller(
     controllers the given Bouc-Wen damper with eta = 1 / ``lag_s``, s). ``max_force_n`` (N) caps
     the MR damper's total force (default: the thesis design's 2184 N at 2 A); ``max_current_a``
     (A) is the coil's current range and ``volts_per_amp`` (V/A) the driver's command mapping;
-    ``skyhook_ns_per_m`` and ``groundhook_ns_per_m`` (N s/m) the continuous laws' gains.
+    ``skyhook_ns_per_m`` and ``groundhook_ns_per_m`` (N s/m) the continuous laws' gains;
+    ``skyhook_corner_hz`` (Hz) the band-limited skyhook's low-pass corner (default: the car's
+    transmissibility crossover sqrt(2) f_body, :func:`~mrdamper.solvers.car.transmissibility_crossover_hz`).
     """
     if not np.isfinite(max_force_n) or max_force_n <= 0.0:
         raise ParameterError(f"must be a positive force, got {max_force_n!r}", element="max_force_n")
@@ -402,6 +408,9 @@ def build_controller(
         return SemiActiveController(_PidLaw(law, road), actuator, name=name)
     if name == "skyhook":
         return SemiActiveController(SkyhookLaw(skyhook_ns_per_m), actuator, name=name)
+    if name == "skyhook-lowpass":
+        corner = transmissibility_crossover_hz(car) if skyhook_corner_hz is None else skyhook_corner_hz  # type: ignore[arg-type]
+        return SemiActiveController(LowPassSkyhookLaw(skyhook_ns_per_m, corner), actuator, name=name)
     if name == "groundhook":
         return SemiActiveController(GroundhookLaw(groundhook_ns_per_m), actuator, name=name)
     if name == "skyhook-onoff":

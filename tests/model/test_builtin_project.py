@@ -42,24 +42,20 @@ def test_every_leaf_requirement_has_a_criterion_and_a_verifier_and_every_require
             assert req.criterion is not None and model.verified_by(req.id), req.id
 
 
-# What the optimized design does not achieve, measured: the realizable skyhook's comfort gain
-# over the uncontrolled MR suspension (< 5 % on every road); the failures reach the system
-# requirements they refine and the stakeholder need. (REQ-SYS-003, the off-state damping ratio
-# c / c_crit, is met since the optimizer reads (4.6)-(4.7) that way too.)
-SHORT_OF_TARGET = {"REQ-CMP-031"}  # road holding on the 3.3 Hz sine under the clipped skyhook
-
-
-def test_the_optimized_variant_fails_only_where_the_design_falls_short(optimized):
+# The optimized design meets every requirement it states: each own criterion with a positive
+# margin, the damper's force, flux and envelope targets, the network's agreement with the field
+# solution, and the realizable controller's comfort and road-holding targets on every road.
+# (REQ-SYS-003, the off-state damping ratio c / c_crit, is met since the optimizer reads
+# (4.6)-(4.7) that way too.)
+def test_the_optimized_variant_meets_every_requirement(optimized):
     status = {v.id: v.status for v in optimized.verdicts}
     short = {v.id for v in optimized.verdicts if v.margin is not None and v.margin < 0}  # own criterion missed
     assert not any(s is Status.ERROR for s in status.values())
-    assert short == SHORT_OF_TARGET
+    assert short == set()
+    assert all(s is Status.PASS for s in status.values()), status
     assert status["REQ-CMP-020"] is Status.PASS  # the network within 5 % of the field solution
-    assert not short & {f"REQ-CMP-0{n}" for n in range(10, 16)}  # comfort: every road within its target
-    damper = [rid for rid in status if rid.startswith(("REQ-DMP", "REQ-CMP-00"))]
-    assert damper and not short & set(damper)  # the damper meets every force, flux and envelope target
-    assert status["REQ-STK-002"] is Status.PASS and status["REQ-STK-001"] is Status.FAIL
-    assert status["REQ-SYS-003"] is Status.PASS  # the off-state damping ratio the design realises
+    margins = {v.id: v.margin for v in optimized.verdicts}
+    assert margins["REQ-CMP-031"] > 0  # road holding on the 3.3 Hz sine under the band-limited skyhook
 
 
 def test_the_thesis_variant_fails_where_its_core_saturates(thesis):

@@ -143,3 +143,19 @@ def test_a_design_value_reaches_the_realizable_controller_cases(path):
     for case in ("AN-SKY-STEP", "AN-SKY-SINE"):
         value = f"{case}.weighted_rms_accel"
         assert changed.evaluation.values[value].value != base.evaluation.values[value].value
+
+
+def test_the_band_limited_skyhook_is_cut_at_the_cars_crossover_in_every_realizable_case():
+    base = verify(None, "optimized")
+    mass, spring = "QuarterCar.SprungMass.mass", "QuarterCar.Spring.stiffness"
+    heavier = verify(None, "optimized", overrides={mass: base.evaluation.values[mass].value * 1.1})
+    for run in (base, heavier):
+        values = run.evaluation.values
+        corner = values["PAR-SKYHOOK-BAND.corner"].value
+        assert corner == pytest.approx((2.0 * values[spring].value / values[mass].value) ** 0.5 / (2 * 3.141592653589793),
+                                       rel=1e-12)
+        for case in ("AN-SKY-STEP", "AN-SKY-SINE", "AN-SKY-ISO"):
+            inputs = {r.parameter: r.value for r in run.evaluation.nodes[case].inputs}
+            assert inputs["controller"] == "skyhook-lowpass" and inputs["skyhook_corner"] == corner
+    assert heavier.evaluation.values["PAR-SKYHOOK-BAND.corner"].value < base.evaluation.values[
+        "PAR-SKYHOOK-BAND.corner"].value

@@ -75,7 +75,7 @@ def _run(name: str, method: str) -> tuple[quarter_car.Response, dict]:
     return response, controller.record.arrays()
 
 
-@pytest.mark.parametrize("name", ["skyhook", "skyhook-onoff", "groundhook"])
+@pytest.mark.parametrize("name", ["skyhook", "skyhook-onoff", "skyhook-lowpass", "groundhook"])
 def test_the_compiled_controller_equals_its_python_reference_on_the_designed_damper(name: str) -> None:
     compiled, record = _run(name, "rk4")
     reference, _ = _run(name, "rk4-python")
