@@ -100,3 +100,18 @@ def test_impossible_tolerances_are_refused_by_name() -> None:
         dataclasses.replace(rd.DEFAULT_TOLERANCES, gap_m=-1e-6)
     with pytest.raises(ParameterError, match="coil_temperature_rise_k"):
         dataclasses.replace(rd.DEFAULT_TOLERANCES, coil_temperature_rise_k=(60.0, 0.0))
+
+
+@pytest.mark.parametrize(("rise_k", "fits"), [((0.0, 60.0), False), ((0.0, 30.0), True), ((0.0, 0.0), True)])
+def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom(rise_k, fits) -> None:
+    # the default study's coil runs 0-60 K above 20 C on a driver sized for 2 A cold; with half that
+    # rise (or a current-regulated driver: no rise reaches the current) the 3-sigma design fits 80 mm
+    tolerances = dataclasses.replace(rd.DEFAULT_TOLERANCES, coil_temperature_rise_k=rise_k)
+    design = rd.chance_constrained_design(tolerances=tolerances)
+    violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
+    below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
+    if fits:
+        assert violated == set() and below == set(), (violated, design.pass_fraction)
+        assert optimization.outer_diameter(design.geometry) <= optimization.MAX_OUTER_DIAMETER_M
+    else:
+        assert "outer_diameter_m" in violated and below == {"outer_diameter_m"}
