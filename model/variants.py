@@ -4,19 +4,22 @@
 (:func:`mrdamper.solvers.optimization.optimized_geometry`, deterministic), never typed in;
 docs/reproduction-design.md explains why it lies outside the thesis's search box. Its force
 targets come from the model's values (:func:`design_targets`), so a heavier corner or another
-damping-ratio limit redesigns the damper. The search takes seconds, so its result is kept in
-the evaluation cache folder, content-addressed by those targets and the source of the solvers
-(any change of the optimizer or the physics it calls reruns it). The
-variants themselves are data: ``variants/*.yaml``.
+damping-ratio limit redesigns the damper; its limits come from the coil's current and the
+requirements' thresholds (:func:`design_limits`), so a smaller package redesigns it too. The
+search takes seconds, so its result is kept in the evaluation cache folder, content-addressed
+by those targets and limits and the source of the solvers (any change of the optimizer or the
+physics it calls reruns it). The variants themselves are data: ``variants/*.yaml``.
 """
 
 from __future__ import annotations
 
+import hashlib
 import os
 from collections.abc import Callable
 from pathlib import Path
 
 from mrdamper.solvers import optimization, robust_design, spring
+from mrdamper.solvers.design_limits import DesignLimits
 from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
 
 from .structure import GEOMETRY_PATHS
@@ -47,10 +50,25 @@ def design_targets(read: ModelValue) -> tuple[tuple[float, float], float]:
     return forces, v["velocity"]
 
 
+#: what a design must keep (a field of DesignLimits): the model value or requirement (its threshold) and the unit
+LIMIT_VALUES = {"max_current_a": ("MRDamper.Electromagnet.Coil.max_current", "A"),
+                "max_gap_flux_density_t": ("REQ-CMP-002", "T"),
+                "max_steel_flux_density_t": ("REQ-CMP-003", "T"),
+                "max_outer_diameter_m": ("REQ-CMP-005", "m"),
+                "max_coil_current_density_a_per_m2": ("REQ-CMP-006", "A/m^2")}
+
+
+def design_limits(read: ModelValue) -> DesignLimits:
+    """The limits of the design: the coil's full current and the thresholds of the requirements
+    on the gap and steel flux densities, the package diameter and the coil current density."""
+    return DesignLimits(**{name: read(path, unit) for name, (path, unit) in LIMIT_VALUES.items()})
+
+
 def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) -> dict[str, float]:
     folder = Path(os.environ.get(CACHE_ENV) or Path(__file__).resolve().parents[1] / ".mrdamper-cache")
     cache = EvaluationCache(folder)
-    key = f"generator:{name}:{inputs!r}:" + source_digest([Path(optimization.__file__).resolve().parent])
+    text = f"generator:{name}:{inputs!r}:" + source_digest([Path(optimization.__file__).resolve().parent])
+    key = f"generator-{name}-" + hashlib.sha256(text.encode()).hexdigest()  # a file name of bounded length
     hit = cache.get(key)
     if hit is not None:
         return dict(hit[0])
@@ -61,10 +79,11 @@ def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) 
 
 def optimized_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
     """{value path: (metres, "m", source)} of the optimized design variables and rod radius,
-    for the force targets of :func:`design_targets`."""
+    for the force targets of :func:`design_targets` and the limits of :func:`design_limits`."""
     forces, velocity = design_targets(read)
-    values = _cached("optimized-geometry", (forces, velocity),
-                     lambda: optimization.optimized_geometry(forces, velocity).design_lengths())
+    limits = design_limits(read)
+    values = _cached("optimized-geometry", (forces, velocity, limits),
+                     lambda: optimization.optimized_geometry(forces, velocity, limits).design_lengths())
     return {GEOMETRY_PATHS[name]: (value, "m", SOURCE) for name, value in values.items()}
 
 
@@ -72,14 +91,15 @@ def robust_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
     """{value path: (metres, "m", source)} of the chance-constrained design
     (:func:`mrdamper.solvers.robust_design.robust_design`: every constraint kept with k-sigma
     margins under the default tolerances, checked by sampling), for the force targets of
-    :func:`design_targets`."""
+    :func:`design_targets` and the limits of :func:`design_limits`."""
     forces, velocity = design_targets(read)
+    limits = design_limits(read)
 
     def compute() -> dict[str, float]:
-        generated = robust_design.generated_geometry(GEOMETRY_PATHS, forces, velocity)
+        generated = robust_design.generated_geometry(GEOMETRY_PATHS, forces, velocity, limits)
         return {path: value for path, (value, _, _) in generated.items()}
 
-    values = _cached("robust-geometry", (forces, velocity), compute)
+    values = _cached("robust-geometry", (forces, velocity, limits), compute)
     return {path: (value, "m", robust_design.SOURCE) for path, value in values.items()}
 
 

@@ -11,7 +11,7 @@ from typing import TYPE_CHECKING
 from mrdamper import atomic
 from mrdamper.commands import Command
 from mrdamper.errors import LoadError, ParameterError, UnitError
-from mrdamper.solvers import design_report, optimization, sensitivity, spring, valve
+from mrdamper.solvers import design_limits, design_report, optimization, sensitivity, spring, valve
 from mrdamper.solvers.calibration import (
     calibrated_fluid,
     default_calibration,
@@ -102,7 +102,7 @@ def design_summary(geometry: DamperGeometry, current_a: float, velocity_m_per_s:
             "nonlinear_gap_flux_density_T": on_nl.gap_flux_density_t,
             "nonlinear_steel_max_flux_density_T": on_nl.magnetic.steel_max_flux_density_t,
             "nonlinear_saturated_links": list(on_nl.magnetic.saturated_links),
-            "steel_limit_T": optimization.MAX_STEEL_FLUX_DENSITY_T,
+            "steel_limit_T": design_limits.MAX_STEEL_FLUX_DENSITY_T,
             "coil_current_density_A_per_mm2": report["coil_current_density_A_per_mm2"],
             "outer_diameter_mm": report["outer_diameter_mm"],
             "saturation_aware_margins_at": "2 A, 0.5 m/s (the design point, whatever --current/--velocity)",

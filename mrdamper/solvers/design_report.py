@@ -23,8 +23,8 @@ from mrdamper.solvers.geometry import (
     MM,
     DamperGeometry,
 )
+from mrdamper.solvers.design_limits import MAX_STEEL_FLUX_DENSITY_T
 from mrdamper.solvers.optimization import (
-    MAX_STEEL_FLUX_DENSITY_T,
     MIN_OFF_STATE_FORCE_N,
     MIN_ON_STATE_FORCE_N,
     DesignProblem,

@@ -22,11 +22,11 @@ core, which no steel carries. :func:`saturation_aware_problem` adds to (4.34)
   force instead of passing on paper;
 - coil: the N calibrated turns at I_max must fit the coil window (R - Rc) x z at a copper
   fill factor of 0.6 with a current density <= 12 A/mm^2 (see
-  :data:`MAX_COIL_CURRENT_DENSITY_A_PER_M2`); without it the search shrinks the coil
+  :data:`~mrdamper.solvers.design_limits.MAX_COIL_CURRENT_DENSITY_A_PER_M2`); without it the search shrinks the coil
   window to nothing to widen the core; the coil width z is a variable of the search
   (:data:`COIL_WIDTH_ENVELOPE_M`): with the calibrated 10 mm no envelope geometry keeps the
   steel at 1.5 T once the network has leakage (docs/fem.md);
-- package: outer diameter 2 (R + g + t) <= 80 mm (:data:`MAX_OUTER_DIAMETER_M`);
+- package: outer diameter 2 (R + g + t) <= 80 mm (:data:`~mrdamper.solvers.design_limits.MAX_OUTER_DIAMETER_M`);
 - force range: (4.6)-(4.7) read as damping ratios c / c_crit of the corner (F = zeta 2
   sqrt(K_s M_s) v: 959 N off, 2494 N on at 0.5 m/s) instead of the thesis's zeta x F_max
   (826/2150 N), which would give the corner only zeta 0.215/0.56 (REQ-SYS-003/004);
@@ -51,6 +51,7 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, spring, valve
 from mrdamper.solvers._checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
+from mrdamper.solvers.design_limits import DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.geometry import (
     DEFAULT_BOUNDS_M,
@@ -64,21 +65,8 @@ from mrdamper.solvers.pattern_search import hooke_jeeves
 MIN_OFF_STATE_FORCE_N = 826.0  # (4.6): 0.25 x 3306 N (826 N reading, not 726 N)
 MIN_ON_STATE_FORCE_N = 2150.0  # (4.7)
 OFF_STATE_TOLERANCE = 0.05  # section 4.2: "a tolerance of 5 percent" on the off-state force
-MAX_GAP_FLUX_DENSITY_T = 1.5  # B_max of (4.34); the linear circuit, MRF-132DG near saturation
-MAX_STEEL_FLUX_DENSITY_T = magnetic.STEEL_SATURATION_LIMIT_T  # 1.5 T, low-carbon steel knee
 #: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
 COIL_FILL_FACTOR = 0.6
-#: Largest coil current density at I_max, A/m^2 (12 A/mm^2). An engineering judgement, not a
-#: cited number: above the 3-6 A/mm^2 of continuously rated coils, acceptable for a coil
-#: that sees 2 A only in short bursts and sits in oil. The thesis geometry's coil (the
-#: calibrated 373 turns, z 10 mm, window 12 x 10 mm) runs at 10.4 A/mm^2 by this measure.
-MAX_COIL_CURRENT_DENSITY_A_PER_M2 = 12e6
-#: Package limit on the outer diameter 2 (R + g + t) of the damper body, m (80 mm). An
-#: engineering judgement: the envelope bounds each variable, but the thesis objective
-#: (4.33) only rewards force, so without a coupled size limit the search goes to the
-#: corner R = 32, t = 15 mm (a 98 mm body). 80 mm leaves room for a coil-over spring seat
-#: in a passenger-car strut.
-MAX_OUTER_DIAMETER_M = 80.0 * MM
 
 #: Design envelope (lower, upper) in m of the saturation-aware search, wider than the
 #: thesis box of Tables 4.1/4.2 (:data:`mrdamper.solvers.geometry.DEFAULT_BOUNDS_M`):
@@ -197,6 +185,7 @@ def saturation_aware_problem(
     *,
     force_range_n: tuple[float, float] | None = None,
     velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+    limits: DesignLimits = DEFAULT_LIMITS,
 ) -> DesignProblem:
     """(4.33)-(4.34) plus steel <= 1.5 T and the coil fit, nonlinear circuit; over
     :data:`DESIGN_ENVELOPE_M` unless ``bounds`` is given (e.g. the thesis box).
@@ -207,7 +196,8 @@ def saturation_aware_problem(
     :func:`mrdamper.solvers.spring.realised_force_range`), not the thesis's zeta x F_max
     (826/2150 N, which give that corner 0.215/0.56). The model passes its own values. The coil
     width z is a variable of the search too, within :data:`COIL_WIDTH_ENVELOPE_M` (the turns
-    stay the calibrated N; the current density constraint holds them to the window).
+    stay the calibrated N; the current density constraint holds them to the window). ``limits``
+    are the coil current, flux densities, current density and package the design must keep.
     """
     low, high = spring.realised_force_range(velocity_m_per_s) if force_range_n is None else force_range_n
     positive("off-state force", low)
@@ -215,15 +205,17 @@ def saturation_aware_problem(
     return DesignProblem(
         bounds=dict(DESIGN_ENVELOPE_M if bounds is None else bounds),
         velocity_m_per_s=velocity_m_per_s,
+        max_current_a=limits.max_current_a,
         min_off_state_force_n=low,
         max_off_state_force_n=low * (1 + OFF_STATE_TOLERANCE),
         min_on_state_force_n=high,
         target_force_n=high,
         target_dynamic_range=high / low,
         magnetic_model="nonlinear",
-        max_steel_flux_density_t=MAX_STEEL_FLUX_DENSITY_T,
-        max_coil_current_density_a_per_m2=MAX_COIL_CURRENT_DENSITY_A_PER_M2,
-        max_outer_diameter_m=MAX_OUTER_DIAMETER_M,
+        max_gap_flux_density_t=limits.max_gap_flux_density_t,
+        max_steel_flux_density_t=limits.max_steel_flux_density_t,
+        max_coil_current_density_a_per_m2=limits.max_coil_current_density_a_per_m2,
+        max_outer_diameter_m=limits.max_outer_diameter_m,
         coil_width_bounds_m=COIL_WIDTH_ENVELOPE_M,
     )
 
@@ -480,21 +472,23 @@ def pareto_front(
 def optimized_design(
     force_range_n: tuple[float, float] | None = None,
     velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+    limits: DesignLimits = DEFAULT_LIMITS,
 ) -> OptimizationResult:
     """The design of the project's ``optimized`` variant (cached, deterministic).
 
     Hooke-Jeeves search of (4.33) under :func:`saturation_aware_problem` (with these force
-    targets in N at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's) over
+    targets in N at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's; and ``limits``) over
     :data:`DESIGN_ENVELOPE_M` and :data:`COIL_WIDTH_ENVELOPE_M`, N from the default calibration. The geometry is
     ``optimized_design().geometry`` (a :class:`DamperGeometry`); see :func:`optimized_geometry`.
     """
-    problem = saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
+    problem = saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s, limits=limits)
     return optimize(problem=problem, min_step=1e-4)
 
 
 def optimized_geometry(
     force_range_n: tuple[float, float] | None = None,
     velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+    limits: DesignLimits = DEFAULT_LIMITS,
 ) -> DamperGeometry:
     """``optimized_design(...).geometry``: the geometry of the ``optimized`` variant."""
-    return optimized_design(force_range_n, velocity_m_per_s).geometry
+    return optimized_design(force_range_n, velocity_m_per_s, limits).geometry

@@ -40,6 +40,7 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import optimization, valve
 from mrdamper.solvers._checks import count, in_range, non_negative, positive
 from mrdamper.solvers.calibration import default_calibration
+from mrdamper.solvers.design_limits import DEFAULT_LIMITS, DesignLimits
 from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.solvers.geometry import DESIGN_VARIABLES, DamperGeometry
 
@@ -218,16 +219,19 @@ def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tol
                               samples: int = DEFAULT_SAMPLES, seed: int = DEFAULT_SEED, iterations: int = 4,
                               rtol: float = 0.05, fluid: CarlsonFluid | None = None,
                               force_range_n: tuple[float, float] | None = None,
-                              velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> RobustDesign:
+                              velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+                              limits: DesignLimits = DEFAULT_LIMITS) -> RobustDesign:
     """Rerun the saturation-aware optimizer with k-sigma margins (module docstring), starting at
     the deterministic optimum; the check draws ``4 x samples`` fresh samples (seed + 1).
     k = ``sigmas`` and ``rtol`` (the relative change of the shifts that ends the iteration) are
     dimensionless; ``force_range_n`` (N, at ``velocity_m_per_s`` in m/s) are the force targets of
-    :func:`~mrdamper.solvers.optimization.saturation_aware_problem`; lengths in the result are in m."""
+    :func:`~mrdamper.solvers.optimization.saturation_aware_problem`, ``limits`` what it must keep;
+    lengths in the result are in m."""
     positive("sigmas", sigmas)
-    problem = optimization.saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
+    problem = optimization.saturation_aware_problem(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s,
+                                                    limits=limits)
     spread = sample_spread(tolerances, samples, seed, problem.max_current_a)
-    geometry = optimization.optimized_geometry(force_range_n, velocity_m_per_s)
+    geometry = optimization.optimized_geometry(force_range_n, velocity_m_per_s, limits)
     shifts = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
     result = None
     for iteration in range(1, count("iterations", iterations) + 1):
@@ -248,11 +252,12 @@ def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tol
 
 @functools.lru_cache(maxsize=8)
 def robust_design(force_range_n: tuple[float, float] | None = None,
-                  velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> RobustDesign:
+                  velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+                  limits: DesignLimits = DEFAULT_LIMITS) -> RobustDesign:
     """The design of the project's ``robust`` variant: :func:`chance_constrained_design` with its
     defaults (3 sigma, the default tolerances; deterministic, cached) for these force targets
-    (N, at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's)."""
-    return chance_constrained_design(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s)
+    (N, at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's) and ``limits``."""
+    return chance_constrained_design(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s, limits=limits)
 
 
 SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-aware optimum with 3-sigma "
@@ -260,12 +265,13 @@ SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-
 
 
 def generated_geometry(paths: Mapping[str, str], force_range_n: tuple[float, float] | None = None,
-                       velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S) -> dict[str, tuple[float, str, str]]:
+                       velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
+                       limits: DesignLimits = DEFAULT_LIMITS) -> dict[str, tuple[float, str, str]]:
     """What a variant generator returns for the robust design: {paths[name]: (metres, "m", source)}
     for ``piston_radius``, ``core_radius``, ``pole_length``, ``gap``, ``cylinder_thickness`` and
     ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each;
-    the force targets as for :func:`robust_design`."""
-    values = robust_design(force_range_n, velocity_m_per_s).geometry.design_lengths()
+    the force targets and limits as for :func:`robust_design`."""
+    values = robust_design(force_range_n, velocity_m_per_s, limits).geometry.design_lengths()
     missing = sorted(set(values) - set(paths))
     if missing:
         raise ParameterError(f"needs a value path for {', '.join(missing)}", element="paths")

@@ -11,6 +11,7 @@ from __future__ import annotations
 import hashlib
 import importlib.util
 import sys
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from types import ModuleType
@@ -22,7 +23,7 @@ from mrdamper.sysml.assembly import assemble
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.sysml.rules import RULES, Finding, order_by_cause, validate
 from mrdamper.verify.documents import Located, load_analyses, load_requirements
-from mrdamper.verify.variants import apply, default_variant, load_variants, resolve
+from mrdamper.verify.variants import BASE_VARIANT, apply, default_variant, load_variants, resolve, thresholds
 
 
 @dataclass
@@ -125,18 +126,34 @@ def _documents(root: Path) -> tuple[list[Element], Located, list[MrdamperError]]
     return elements, where, problems
 
 
-def _build(module: ModuleType, root: Path, variant: str | None) -> tuple[list[Element], str]:
-    variants = load_variants(root / "variants")
-    name = variant or default_variant(variants)
-    chain = resolve(variants, name, where=root / "variants")
+def _problems(err: MrdamperError) -> list[MrdamperError]:
+    return list(getattr(err, "problems", [err]))
+
+
+def _build(module: ModuleType, root: Path, variant: str | None,
+           limits: Mapping[str, tuple[float, str]]) -> tuple[list[Element], str, list[MrdamperError]]:
+    """The model's elements with the variant chain applied, its name, and the variants' problems:
+    a variant that cannot be read or applied is reported, and the model is still checked with
+    what could be set. Only a model that cannot be built at all stops here."""
+    problems: list[MrdamperError] = []
+    name, chain = variant or BASE_VARIANT, []
+    try:
+        variants = load_variants(root / "variants")
+        name = variant or default_variant(variants)
+        chain = resolve(variants, name, where=root / "variants")
+    except MrdamperError as err:
+        problems += _problems(err)
     try:
         elements: list[Element] = list(module.build())
     except MrdamperError:
         raise
     except Exception as err:
         raise LoadError(f"building the model failed: {type(err).__name__}: {err}", file=root / "model") from None
-    apply(elements, chain, getattr(module, "GENERATORS", {}))
-    return elements, name
+    try:
+        apply(elements, chain, getattr(module, "GENERATORS", {}), limits)
+    except MrdamperError as err:
+        problems += _problems(err)
+    return elements, name, problems
 
 
 def load_project(root: Path | None = None, variant: str | None = None, *, full_rules: bool = False) -> Project:
@@ -145,8 +162,13 @@ def load_project(root: Path | None = None, variant: str | None = None, *, full_r
     if not root.is_dir():
         raise LoadError("project folder does not exist", file=root)
     module = _import_model(root)
-    elements, variant = _build(module, root, variant)  # without a model every reference would dangle
-    documents, where, problems = _documents(root)  # root causes: the graph's findings may follow from them
+    documents, where, found = _documents(root)  # root causes: the graph's findings may follow from them
+    try:  # a design reads the requirements' limits; without a model every reference would dangle
+        elements, variant, problems = _build(module, root, variant, thresholds(documents))
+    except MrdamperError as err:
+        raise_all([*_problems(err), *found])
+        raise
+    problems += found
     model, issues = assemble(getattr(module, "NAME", root.name), elements + documents)
     findings = validate(model, issues, full=True)
     errors = [f for f in findings if f.severity == "error" and (full_rules or RULES.rule(f.rule).in_default_set)]

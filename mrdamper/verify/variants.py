@@ -16,8 +16,11 @@ unit) or a text; the long form adds its ``source``. Generators are functions of 
 package (``GENERATORS``: name -> callable taking a reader of the model's values,
 ``read(path, unit) -> magnitude``, and returning ``{value path: (magnitude, unit, source)}``),
 for values that are computed, never typed in (the optimizer's design, from the model's own
-targets: the reader sees the defaults and what earlier variants of the chain set). A
-project without ``variants/`` has one variant, ``base``: the model's own defaults.
+targets: the reader sees the defaults and what earlier variants of the chain set). The reader
+also reads a requirement's threshold by the requirement's id (``read("REQ-CMP-005", "mm")``:
+the one threshold of a ``<``, ``<=``, ``>`` or ``>=`` criterion), so a design is made to the
+limits the requirements state, not to a copy of them. A project without ``variants/`` has one
+variant, ``base``: the model's own defaults.
 """
 
 from __future__ import annotations
@@ -30,7 +33,7 @@ from pathlib import Path
 from pydantic import Field, ValidationError
 
 from mrdamper.errors import LoadError, MrdamperError, UnitError, raise_all
-from mrdamper.sysml.elements import Block, Element, Strict, ValueProperty
+from mrdamper.sysml.elements import Block, Element, Requirement, Strict, ValueProperty
 from mrdamper.sysml.units import constant_value, convert
 from mrdamper.verify.documents import load_document
 
@@ -135,20 +138,39 @@ def resolve(variants: Mapping[str, Variant], name: str, *, where: Path) -> list[
     return chain[::-1]
 
 
-def _reader(index: Mapping[str, ValueProperty]) -> ModelValue:
-    """``read(path, unit)``: the numeric value at ``path`` as it stands, converted to ``unit``."""
+def thresholds(requirements: list[Element]) -> dict[str, tuple[float, str]]:
+    """{requirement id: (threshold, unit)} of every requirement whose criterion has one threshold
+    (``<``, ``<=``, ``>``, ``>=``): what a generator may read by the requirement's id."""
+    found = {}
+    for req in requirements:
+        criterion = req.criterion if isinstance(req, Requirement) else None
+        if criterion is not None and criterion.comparator in ("<", "<=", ">", ">=") and isinstance(
+                criterion.threshold, float | int):
+            found[req.id] = (float(criterion.threshold), criterion.unit)
+    return found
+
+
+def _reader(index: Mapping[str, ValueProperty], limits: Mapping[str, tuple[float, str]]) -> ModelValue:
+    """``read(path, unit)``: the numeric value at ``path`` as it stands, or the threshold of the
+    requirement ``path`` names (``limits``), converted to ``unit``."""
     def read(path: str, unit: str) -> float:
+        if path in limits:
+            threshold, given = limits[path]
+            return convert(threshold, given, unit)
         prop = index.get(path)
         if prop is None or prop.is_text or prop.default is None:
             hint = difflib.get_close_matches(path, list(index), n=1)
             also = f" (did you mean {hint[0]!r}?)" if hint else ""
-            raise LoadError(f"reads {path!r}, which is no numeric value with a value{also}")
+            raise LoadError(f"reads {path!r}, which is no numeric value with a value nor a requirement with one "
+                            f"threshold{also}")
         return convert(float(prop.default), prop.unit, unit)
     return read
 
 
-def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str, Generator]) -> None:
+def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str, Generator],
+          limits: Mapping[str, tuple[float, str]] | None = None) -> None:
     """Set the value properties a variant chain names (in place); every problem is reported.
+    ``limits`` are the requirement thresholds a generator may read (:func:`thresholds`).
 
     The stated values of the whole chain are set first, so a generator reads the values the
     variant finally has (a variant that extends ``optimized`` and changes the corner mass gets a
@@ -169,7 +191,7 @@ def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str
                 problems.append(LoadError(f"unknown generator {name!r}{also}", file=file, line=line))
                 continue
             try:
-                generated = generators[name](_reader(index))
+                generated = generators[name](_reader(index, limits or {}))
             except MrdamperError as err:
                 detail = err.message if err.element is None else f"{err.element}: {err.message}"
                 problems.append(LoadError(f"generator {name!r}: {detail}", file=file, line=line))
@@ -202,4 +224,5 @@ def _assign(index: Mapping[str, ValueProperty], a: Assignment, problems: list[Mr
         problems.append(LoadError(f"{a.path}: {message}", file=a.file, line=a.line))
 
 
-__all__ = ["BASE_VARIANT", "Generator", "ModelValue", "Variant", "apply", "default_variant", "load_variants", "resolve"]
+__all__ = ["BASE_VARIANT", "Generator", "ModelValue", "Variant", "apply", "default_variant", "load_variants", "resolve",
+           "thresholds"]

@@ -159,3 +159,16 @@ def test_the_band_limited_skyhook_is_cut_at_the_cars_crossover_in_every_realizab
             assert inputs["controller"] == "skyhook-lowpass" and inputs["skyhook_corner"] == corner
     assert heavier.evaluation.values["PAR-SKYHOOK-BAND.corner"].value < base.evaluation.values[
         "PAR-SKYHOOK-BAND.corner"].value
+
+
+def test_the_optimized_design_keeps_the_package_its_requirement_states(builtin_copy, tmp_path, monkeypatch):
+    monkeypatch.setenv("MRDAMPER_CACHE_DIR", str(tmp_path / "cache"))
+    component = builtin_copy / "requirements" / "component.yaml"
+    text = component.read_text()
+    assert text.count('"PAR-ENVELOPE.outer_diameter <= 80 mm"') == 1
+    component.write_text(text.replace('"PAR-ENVELOPE.outer_diameter <= 80 mm"', '"PAR-ENVELOPE.outer_diameter <= 78 mm"'))
+    run = verify(builtin_copy, "optimized")
+    diameter = run.evaluation.values["PAR-ENVELOPE.outer_diameter"].value
+    assert 0.077 < diameter <= 0.078 + 1e-12  # m: the search was held to the new limit, and used it
+    verdict = next(v for v in run.verdicts if v.id == "REQ-CMP-005")
+    assert verdict.status.value == "PASS"

@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import optimization
+from mrdamper.solvers import design_limits, optimization
 from mrdamper.solvers import robust_design as rd
 from mrdamper.sysml.units import parse_quantity
 
@@ -112,6 +112,6 @@ def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
     if fits:
         assert violated == set() and below == set(), (violated, design.pass_fraction)
-        assert optimization.outer_diameter(design.geometry) <= optimization.MAX_OUTER_DIAMETER_M
+        assert optimization.outer_diameter(design.geometry) <= design_limits.MAX_OUTER_DIAMETER_M
     else:
         assert "outer_diameter_m" in violated and below == {"outer_diameter_m"}

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import design_report, magnetic, pattern_search, spring, valve
+from mrdamper.solvers import design_limits, design_report, magnetic, pattern_search, spring, valve
 from mrdamper.solvers import optimization as opt
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, DESIGN_VARIABLES, DamperGeometry
@@ -96,14 +96,14 @@ def test_saturation_aware_optimum_meets_every_requirement_with_the_nonlinear_cir
     low, high = spring.realised_force_range(0.5)  # (4.6)-(4.7) as c / c_crit: 959 / 2494 N
     assert low <= off.total_n <= low * 1.05 * (1 + 1e-9)
     assert on.total_n >= high
-    assert 0.0 < on.gap_flux_density_t <= opt.MAX_GAP_FLUX_DENSITY_T
+    assert 0.0 < on.gap_flux_density_t <= design_limits.MAX_GAP_FLUX_DENSITY_T
     densities = [abs(on.magnetic.link_flux_density_t[i]) for i in magnetic.STEEL_LINKS]
     assert max(densities) <= 1.5  # with the network's leakage and distributed steel paths (docs/fem.md)
     assert on.magnetic.saturated_links == ()
     assert result.best.feasible, result.best.margins
     assert {"steel_flux_density_T", "coil_current_density_A_per_mm2", "outer_diameter_m",
             "coil_width_m_bound"} <= set(result.best.margins)
-    assert opt.coil_current_density(geo, 2.0) <= opt.MAX_COIL_CURRENT_DENSITY_A_PER_M2 * (1 + 1e-9)
+    assert opt.coil_current_density(geo, 2.0) <= design_limits.MAX_COIL_CURRENT_DENSITY_A_PER_M2 * (1 + 1e-9)
 
 
 def test_the_calibrated_coil_width_leaves_the_saturation_aware_problem_infeasible():

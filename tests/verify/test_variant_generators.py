@@ -5,8 +5,9 @@ from __future__ import annotations
 import pytest
 
 from mrdamper.errors import MrdamperError, ParameterError
-from mrdamper.sysml.elements import Block, ValueProperty
-from mrdamper.verify.variants import Assignment, Variant, apply
+from mrdamper.sysml.criteria import parse as parse_criterion
+from mrdamper.sysml.elements import Block, Requirement, ValueProperty
+from mrdamper.verify.variants import Assignment, Variant, apply, thresholds
 
 
 def _block() -> Block:
@@ -58,3 +59,20 @@ def test_a_generator_error_names_the_variant_file_and_line_and_the_generator(gen
     assert "variants/designed.yaml:3" in text and "generator 'length'" in text and words in text
     if "Car.mas'" in words:
         assert "did you mean 'Car.mass'" in text
+
+
+def _requirement(rid: str, criterion: str) -> Requirement:
+    return Requirement(id=rid, name=rid, text="The length shall be limited.", level="component",
+                       criterion=parse_criterion(criterion))
+
+
+def test_a_generator_reads_a_requirements_threshold_in_the_unit_it_asks_for():
+    block = _block()
+    limits = thresholds([_requirement("REQ-L", "Car.length <= 80 mm"), _requirement("REQ-R", "Car.mass in [1, 2] t")])
+    assert limits == {"REQ-L": (80.0, "mm")}  # an interval has no one threshold
+    apply([block], [_variant("designed", generate=("length",))],
+          {"length": lambda read: {"Car.length": (read("REQ-L", "m") / 2, "m", "half the limit")}}, limits)
+    assert _value(block, "length") == pytest.approx(0.04)
+    with pytest.raises(MrdamperError, match="requirement with one threshold"):
+        apply([_block()], [_variant("designed", generate=("length",))],
+              {"length": lambda read: {"Car.length": (read("REQ-R", "t"), "m", "")}}, limits)

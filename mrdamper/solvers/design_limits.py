@@ -1,0 +1,55 @@
+"""The limits a damper design is held to (SI): coil current, flux densities, coil current
+density and package diameter, one :class:`DesignLimits` for the saturation-aware search and
+its chance-constrained rerun. The defaults are the built-in project's requirement thresholds
+(REQ-CMP-002/003/005/006) and coil current; the project's variant generators pass its own.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from mrdamper.errors import ParameterError
+from mrdamper.solvers import magnetic, valve
+from mrdamper.solvers._checks import positive
+from mrdamper.solvers.geometry import MM
+
+MAX_GAP_FLUX_DENSITY_T = 1.5  # B_max of (4.34); the linear circuit, MRF-132DG near saturation
+MAX_STEEL_FLUX_DENSITY_T = magnetic.STEEL_SATURATION_LIMIT_T  # 1.5 T, low-carbon steel knee
+#: Largest coil current density at I_max, A/m^2 (12 A/mm^2). An engineering judgement, not a
+#: cited number: above the 3-6 A/mm^2 of continuously rated coils, acceptable for a coil
+#: that sees 2 A only in short bursts and sits in oil. The thesis geometry's coil (the
+#: calibrated 373 turns, z 10 mm, window 12 x 10 mm) runs at 10.4 A/mm^2 by this measure.
+MAX_COIL_CURRENT_DENSITY_A_PER_M2 = 12e6
+#: Package limit on the outer diameter 2 (R + g + t) of the damper body, m (80 mm). An
+#: engineering judgement: the envelope bounds each variable, but the thesis objective
+#: (4.33) only rewards force, so without a coupled size limit the search goes to the
+#: corner R = 32, t = 15 mm (a 98 mm body). 80 mm leaves room for a coil-over spring seat
+#: in a passenger-car strut.
+MAX_OUTER_DIAMETER_M = 80.0 * MM
+
+
+@dataclass(frozen=True, kw_only=True)
+class DesignLimits:
+    """What a design must keep: the coil current I_max (A, 0 < I <= 2 A of (4.34)), the gap and
+    steel flux densities at I_max (T), the coil current density at I_max (A/m^2) and the outer
+    diameter 2 (R + g + t) (m)."""
+
+    max_current_a: float = valve.MAX_CURRENT_A
+    max_gap_flux_density_t: float = MAX_GAP_FLUX_DENSITY_T
+    max_steel_flux_density_t: float = MAX_STEEL_FLUX_DENSITY_T
+    max_coil_current_density_a_per_m2: float = MAX_COIL_CURRENT_DENSITY_A_PER_M2
+    max_outer_diameter_m: float = MAX_OUTER_DIAMETER_M
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
+            raise ParameterError(f"must satisfy 0 < I <= {valve.MAX_CURRENT_A:g} A (4.34), got {self.max_current_a!r}",
+                                 element="max_current_a")
+        for name in ("max_gap_flux_density_t", "max_steel_flux_density_t", "max_coil_current_density_a_per_m2",
+                     "max_outer_diameter_m"):
+            positive(name, getattr(self, name))
+
+
+DEFAULT_LIMITS = DesignLimits()
+
+__all__ = ["DEFAULT_LIMITS", "MAX_COIL_CURRENT_DENSITY_A_PER_M2", "MAX_GAP_FLUX_DENSITY_T", "MAX_OUTER_DIAMETER_M",
+           "MAX_STEEL_FLUX_DENSITY_T", "DesignLimits"]
