@@ -20,7 +20,7 @@ def _run(args: argparse.Namespace) -> int:
         load_project,  # the loader pulls in the model and its solvers
     )
 
-    project = load_project(args.project, args.variant)
+    project = load_project(args.project, args.variant, generate=False)  # runs no optimizer
     coverage = project.coverage
     if args.json:
         print(json.dumps({"project": project.name, "variant": project.variant,
@@ -39,7 +39,8 @@ COMMAND = Command(
     name="check",
     help="load a project and run its rules without evaluating",
     description="Load the project (model, requirements, analyses, variant), assemble the graph and run "
-    "every rule, evaluating nothing: the fast check for an editor or a pre-commit hook. Errors are "
+    "every rule, evaluating nothing and computing no variant value (the optimizer's design is left to "
+    "verify): the fast check for an editor or a pre-commit hook. Errors are "
     "printed as file:line and exit 2; coverage findings are listed (and fail with --strict).",
     add_arguments=_add_arguments,
     run=_run,

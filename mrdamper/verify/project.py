@@ -130,11 +130,12 @@ def _problems(err: MrdamperError) -> list[MrdamperError]:
     return list(getattr(err, "problems", [err]))
 
 
-def _build(module: ModuleType, root: Path, variant: str | None,
-           limits: Mapping[str, tuple[float, str]]) -> tuple[list[Element], str, list[MrdamperError]]:
-    """The model's elements with the variant chain applied, its name, and the variants' problems:
-    a variant that cannot be read or applied is reported, and the model is still checked with
-    what could be set. Only a model that cannot be built at all stops here."""
+def _build(module: ModuleType, root: Path, variant: str | None, limits: Mapping[str, tuple[float, str]],
+           generate: bool) -> tuple[list[Element], str, list[MrdamperError]]:
+    """The model's elements with the variant chain applied (its generators run when ``generate``),
+    its name, and the variants' problems: a variant that cannot be read or applied is reported,
+    and the model is still checked with what could be set. Only a model that cannot be built at
+    all stops here."""
     problems: list[MrdamperError] = []
     name, chain = variant or BASE_VARIANT, []
     try:
@@ -150,25 +151,30 @@ def _build(module: ModuleType, root: Path, variant: str | None,
     except Exception as err:
         raise LoadError(f"building the model failed: {type(err).__name__}: {err}", file=root / "model") from None
     try:
-        apply(elements, chain, getattr(module, "GENERATORS", {}), limits)
+        apply(elements, chain, getattr(module, "GENERATORS", {}), limits, generate=generate)
     except MrdamperError as err:
         problems += _problems(err)
     return elements, name, problems
 
 
-def load_project(root: Path | None = None, variant: str | None = None, *, full_rules: bool = False) -> Project:
-    """Load and validate a project; every error found is raised at once (:mod:`mrdamper.errors`)."""
+def load_project(root: Path | None = None, variant: str | None = None, *, full_rules: bool = False,
+                 generate: bool = True) -> Project:
+    """Load and validate a project; every error found is raised at once (:mod:`mrdamper.errors`).
+    ``generate`` false leaves the values a variant computes (the optimizer's design) unset: for a
+    check of the documents and the graph that runs no solver."""
     root = (root or builtin_project()).resolve()
     if not root.is_dir():
         raise LoadError("project folder does not exist", file=root)
     module = _import_model(root)
-    documents, where, found = _documents(root)  # root causes: the graph's findings may follow from them
-    try:  # a design reads the requirements' limits; without a model every reference would dangle
-        elements, variant, problems = _build(module, root, variant, thresholds(documents))
+    # the documents' own problems first: the variants' (a generator reads the requirements' limits)
+    # and the graph's findings may follow from them
+    documents, where, problems = _documents(root)
+    try:  # without a model every reference would dangle
+        elements, variant, applied = _build(module, root, variant, thresholds(documents), generate)
     except MrdamperError as err:
-        raise_all([*_problems(err), *found])
+        raise_all([*problems, *_problems(err)])
         raise
-    problems += found
+    problems += applied
     model, issues = assemble(getattr(module, "NAME", root.name), elements + documents)
     findings = validate(model, issues, full=True)
     errors = [f for f in findings if f.severity == "error" and (full_rules or RULES.rule(f.rule).in_default_set)]

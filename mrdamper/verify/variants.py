@@ -156,7 +156,11 @@ def _reader(index: Mapping[str, ValueProperty], limits: Mapping[str, tuple[float
     def read(path: str, unit: str) -> float:
         if path in limits:
             threshold, given = limits[path]
-            return convert(threshold, given, unit)
+            try:
+                return convert(threshold, given, unit)
+            except UnitError as err:
+                raise LoadError(f"reads the threshold of {path} ({threshold:g} {given}), which is no quantity in "
+                                f"{unit}: {err.message}") from None
         prop = index.get(path)
         if prop is None or prop.is_text or prop.default is None:
             hint = difflib.get_close_matches(path, list(index), n=1)
@@ -168,9 +172,10 @@ def _reader(index: Mapping[str, ValueProperty], limits: Mapping[str, tuple[float
 
 
 def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str, Generator],
-          limits: Mapping[str, tuple[float, str]] | None = None) -> None:
+          limits: Mapping[str, tuple[float, str]] | None = None, *, generate: bool = True) -> None:
     """Set the value properties a variant chain names (in place); every problem is reported.
-    ``limits`` are the requirement thresholds a generator may read (:func:`thresholds`).
+    ``limits`` are the requirement thresholds a generator may read (:func:`thresholds`); with
+    ``generate`` false the generators are only looked up, not run (a check that computes nothing).
 
     The stated values of the whole chain are set first, so a generator reads the values the
     variant finally has (a variant that extends ``optimized`` and changes the corner mass gets a
@@ -189,6 +194,8 @@ def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str
                 hint = difflib.get_close_matches(name, list(generators), n=1)
                 also = f" (did you mean {hint[0]!r}?)" if hint else ""
                 problems.append(LoadError(f"unknown generator {name!r}{also}", file=file, line=line))
+                continue
+            if not generate:
                 continue
             try:
                 generated = generators[name](_reader(index, limits or {}))

@@ -35,3 +35,39 @@ def test_three_mistakes_in_three_files_are_all_reported_by_check(builtin_copy: P
     consequence = where("requirements/component.yaml:61: REQ-CMP-010")
     assert "a consequence: AN-SKY-STEP has an unknown type" in lines[consequence]
     assert variant < unknown_type < consequence and typo < consequence  # root causes first
+
+
+def test_a_requirement_document_that_does_not_load_is_named_before_the_design_that_reads_it(builtin_copy: Path,
+                                                                                            tmp_path: Path, capsys):
+    # the optimized design reads the package limit of REQ-CMP-005: the document's own error is the root cause
+    _break(builtin_copy / "requirements" / "component.yaml", '"PAR-ENVELOPE.outer_diameter <= 80 mm"',
+           '"PAR-ENVELOPE.outer_diameter <= 80 mmm"')
+    assert main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out")]) == 2
+    lines = [line for line in capsys.readouterr().err.splitlines() if line.startswith("error:")]
+    assert "requirements/component.yaml:44" in lines[0] and "unknown unit 'mmm'" in lines[0]
+    assert any("generator 'optimized-geometry'" in line for line in lines[1:])
+
+
+def test_a_threshold_in_the_wrong_unit_is_named_by_the_design_that_reads_it(builtin_copy: Path, tmp_path: Path,
+                                                                          capsys):
+    _break(builtin_copy / "requirements" / "component.yaml", '"PAR-ENVELOPE.outer_diameter <= 80 mm"',
+           '"PAR-ENVELOPE.outer_diameter <= 80 N"')
+    assert main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out")]) == 2
+    assert not (tmp_path / "out").exists()
+    err = capsys.readouterr().err
+    assert "reads the threshold of REQ-CMP-005 (80 N), which is no quantity in m" in err
+    assert "component.yaml:44: REQ-CMP-005: MR-008: criterion unit N is incompatible" in err
+
+
+def test_check_runs_no_optimizer(tmp_path: Path, monkeypatch, capsys):
+    from mrdamper.solvers import optimization  # noqa: PLC0415 - patched below
+
+    def refuse(*args: object, **kwargs: object) -> None:
+        raise AssertionError("the optimizer ran")
+
+    monkeypatch.setenv("MRDAMPER_CACHE_DIR", str(tmp_path / "cache"))
+    monkeypatch.setattr(optimization, "optimized_geometry", refuse)
+    assert main(["check"]) == 0
+    assert not (tmp_path / "cache").exists()
+    assert main(["verify", "--out", str(tmp_path / "out")]) == 2  # verify computes the design, and the patch bites
+    assert "the optimizer ran" in capsys.readouterr().err
