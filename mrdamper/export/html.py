@@ -11,6 +11,7 @@ from html import escape
 from typing import Any
 
 from mrdamper.export.site.tree import walk
+from mrdamper.export.traceability import criterion_label
 from mrdamper.export.traceability import format_number as _num
 
 COLOURS = {"PASS": "#2e7d32", "FAIL": "#c62828", "ERROR": "#ef6c00", "NOT-VERIFIED": "#757575"}
@@ -38,8 +39,9 @@ def _tree(rows: dict[str, dict[str, Any]]) -> str:
     for level, rid in walk({r: row["children"] for r, row in rows.items()}):  # level grows by one at most
         out.append('<ul class="tree">' if level > depth else "</li>" + "</ul></li>" * (depth - level))
         row = rows[rid]
+        name = f'<b>{escape(row["name"])}</b>: ' if row["name"] else ""
         out.append(f'<li>{_status(row["status"])} <a class="id" href="#{escape(rid)}">{escape(rid)}</a> '
-                   f'{escape(row["text"])}')
+                   f'{name}{escape(row["text"])}')
         depth = level
     if depth >= 0:
         out.append("</li>" + "</ul></li>" * depth + "</ul>")
@@ -59,16 +61,16 @@ def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: s
          "case, and every diagram with linked boxes.</p>") if site else "",
         "<h2>Requirement tree</h2>", _tree(rows),
         "<h2>Matrix</h2>",
-        ("<table><tr><th>id</th><th>level</th><th>status</th><th>value</th><th>criterion</th>"
+        ("<table><tr><th>id</th><th>name</th><th>level</th><th>status</th><th>value</th><th>criterion</th>"
          "<th>margin</th><th>satisfied by</th><th>verified by</th><th>evidence</th></tr>"),
     ]
     for r in data["requirements"]:
         evidence = " ".join(f'<a href="{escape(e)}">{escape(e.rsplit("/", 1)[-1])}</a>' for e in r["evidence"])
         value = _num(r["value"]) + (f" {escape(r['unit'])}" if r["value"] is not None and r["unit"] else "")
         body.append(
-            f'<tr id="{escape(r["id"])}"><td class="id">{escape(r["id"])}</td><td>{escape(r["level"])}</td>'
-            f'<td>{_status(r["status"])}</td><td class="num">{value}</td>'
-            f'<td>{escape(r["criterion"] or "(derived)")}<br><small>{escape(r["text"])}</small>'
+            f'<tr id="{escape(r["id"])}"><td class="id">{escape(r["id"])}</td><td>{escape(r["name"])}</td>'
+            f'<td>{escape(r["level"])}</td><td>{_status(r["status"])}</td><td class="num">{value}</td>'
+            f'<td>{escape(criterion_label(r))}<br><small>{escape(r["text"])}</small>'
             f'{"<br><small><em>" + escape(r["message"]) + "</em></small>" if r["message"] else ""}</td>'
             f'<td class="num">{_num(r["margin"])}</td><td>{escape(", ".join(r["satisfied_by"]))}</td>'
             f'<td>{escape(", ".join(r["verified_by"]))}</td><td>{evidence}</td></tr>'

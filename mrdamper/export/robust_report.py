@@ -18,11 +18,11 @@ from typing import Any
 
 from mrdamper.atomic import atomic_folder, write_bytes, write_text
 from mrdamper.export.html import COLOURS
-from mrdamper.export.traceability import format_number
+from mrdamper.export.traceability import criterion_label, format_number
 
 HISTOGRAM_FOLDER = "histograms"
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
-CSV_COLUMNS = ("id", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified", "p_pass",
+CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified", "p_pass",
                "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
                "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "sensitivity_on")
 
@@ -46,7 +46,7 @@ def render_json(data: dict[str, Any]) -> str:
 def _row(r: dict[str, Any]) -> list[Any]:
     value, margin = r["value_quantiles"] or {}, r["margin_quantiles"] or {}
     driver = r["sensitivity"]["driver"] or {}
-    return [r["id"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"], r["errors"],
+    return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"], r["errors"],
             r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
             margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"),
@@ -124,11 +124,12 @@ def _requirement_row(r: dict[str, Any]) -> str:
     lo, hi = r["interval"]
     drives = "—" if driver is None else (f"{escape(driver['input'])} ({driver['measure']} = "
                                           f"{format_number(driver['index'])}, on {r['sensitivity']['on']})")
-    return (f'<tr><td><a href="#{escape(r["id"])}">{escape(r["id"])}</a></td><td>{escape(r["level"])}</td>'
+    return (f'<tr><td><a href="#{escape(r["id"])}">{escape(r["id"])}</a></td><td>{escape(r["name"])}</td>'
+            f'<td>{escape(r["level"])}</td>'
             f'<td>{_tag(r["nominal"]["status"], COLOURS)}</td>{_num(r["p_pass"])}'
             f'<td class="num">[{format_number(lo)}, {format_number(hi)}]</td>{_num(r["target"])}'
             f'<td>{_tag(r["target_status"], TARGET_COLOURS)}</td>'
-            f'<td>{escape(r["criterion"] or "(derived)")}</td>{_num(value.get("p05"))}{_num(value.get("p50"))}'
+            f'<td>{escape(criterion_label(r))}</td>{_num(value.get("p05"))}{_num(value.get("p50"))}'
             f'{_num(value.get("p95"))}{_num(margin.get("p05"))}<td>{escape(r["unit"])}</td>'
             f'<td class="num">{r["errors"]}</td><td>{drives}</td></tr>')
 
@@ -184,7 +185,7 @@ def render_html(data: dict[str, Any]) -> str:
         f"seed {plan['seed']}. Driver: {escape(method)}. Targets: {s['targets']} ({s['met']} met, {s['missed']} "
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target).</p>",
         "<h2>P(PASS)</h2>",
-        "<table><tr><th>id</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th><th>target</th>"
+        "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th><th>target</th>"
         "<th>target</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th><th>margin p05</th>"
         "<th>unit</th><th>errors</th><th>driver</th></tr>",
         *(_requirement_row(r) for r in data["requirements"]), "</table>",

@@ -55,6 +55,14 @@ def _pct(value: float | None) -> str:
     return "—" if value is None else f"{100 * value:+.1f} %"
 
 
+def criterion_label(row: dict[str, Any]) -> str:
+    """What a row's criterion cell says: the criterion, "(derived)" for a requirement judged by its
+    derived ones, or "no criterion" for a leaf that nothing measures (it is NOT-VERIFIED)."""
+    if row["criterion"]:
+        return str(row["criterion"])
+    return "(derived)" if row["children"] else "no criterion"
+
+
 def render_markdown(data: dict[str, Any]) -> str:
     """The traceability data as Markdown: a summary, the matrix table, then one section per requirement."""
     s = data["summary"]
@@ -64,19 +72,19 @@ def render_markdown(data: dict[str, Any]) -> str:
         f"{s['total']} requirements: {s['pass']} pass, {s['fail']} fail, {s['error']} error, "
         f"{s['not_verified']} not verified.",
         "",
-        "| id | level | status | value | criterion | margin | rel. margin | satisfied by | verified by |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| id | name | level | status | value | criterion | margin | rel. margin | satisfied by | verified by |",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in data["requirements"]:
         value = format_number(r["value"]) + (f" {r['unit']}" if r["value"] is not None and r["unit"] else "")
         lines.append(
-            f"| {r['id']} | {r['level']} | **{r['status']}** | {value} | {r['criterion'] or '(derived)'} | "
+            f"| {r['id']} | {r['name']} | {r['level']} | **{r['status']}** | {value} | {criterion_label(r)} | "
             f"{format_number(r['margin'])} | {_pct(r['relative_margin'])} | {', '.join(r['satisfied_by']) or '—'} | "
             f"{', '.join(r['verified_by']) or '—'} |"
         )
     lines += ["", "## Requirements", ""]
     for r in data["requirements"]:
-        lines.append(f"### {r['id']} — {r['status']}")
+        lines.append(f"### {r['id']} — {r['name']} — {r['status']}" if r["name"] else f"### {r['id']} — {r['status']}")
         lines.append("")
         lines.append(f"{r['text']}")
         lines.append("")
@@ -98,7 +106,7 @@ def render_markdown(data: dict[str, Any]) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
-CSV_COLUMNS = ("id", "level", "status", "value", "unit", "comparator", "threshold", "margin",
+CSV_COLUMNS = ("id", "name", "level", "status", "value", "unit", "comparator", "threshold", "margin",
                "relative_margin", "derived_from", "satisfied_by", "verified_by", "evidence", "message")
 
 

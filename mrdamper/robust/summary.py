@@ -85,7 +85,8 @@ def _requirement(result: StudyResult, column: int, verdict: Verdict, requirement
         met = int(sum(criteria.meets(requirement.criterion, float(v)) for v in values[np.isfinite(values)]))
         own = {"passes": met, "p_pass": met / n, "interval": list(estimators.wilson_interval(met, n))}
     return {
-        "id": verdict.id, "text": verdict.text, "level": verdict.level, "criterion": verdict.criterion,
+        "id": verdict.id, "name": verdict.name, "text": verdict.text, "level": verdict.level,
+        "criterion": verdict.criterion,
         "unit": verdict.unit, "children": verdict.children,
         "thresholds": criteria.thresholds(requirement.criterion) if requirement.criterion else [],
         "nominal": {"status": str(verdict.status), "value": _clean(verdict.value), "margin": _clean(verdict.margin)},

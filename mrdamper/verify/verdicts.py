@@ -43,6 +43,7 @@ class Verdict:
     """The verdict of one requirement."""
 
     id: str
+    name: str
     text: str
     level: str
     status: Status
@@ -137,7 +138,7 @@ def judge(model: SystemModel, evaluation: Evaluation, where: dict[str, tuple[str
         req = requirements[rid]
         file, line = where.get(rid, ("", None))
         verdict = Verdict(
-            id=rid, text=req.text, level=req.level, status=Status.NOT_VERIFIED,
+            id=rid, name=req.name, text=req.text, level=req.level, status=Status.NOT_VERIFIED,
             derived_from=model.derived_from(rid), children=model.derived_children(rid),
             satisfied_by=model.satisfied_by(rid), verified_by=model.verified_by(rid),
             source=req.source or (f"{file}:{line}" if file else ""), rationale=req.rationale,

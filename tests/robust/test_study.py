@@ -115,7 +115,7 @@ def test_the_command_writes_the_reports_and_exits_1_on_a_missed_target(linear_pr
     assert data == json.loads((out / "robustness.json").read_text())
     assert data["plan"]["evaluations"] == 500 and data["summary"]["missed"] == 1
     csv_lines = (out / "robustness.csv").read_text().splitlines()
-    assert csv_lines[0].startswith("id,level,nominal_status") and len(csv_lines) == 4
+    assert csv_lines[0].startswith("id,name,level,nominal_status") and len(csv_lines) == 4
     html = (out / "robustness.html").read_text()
     assert "histograms/REQ-L-001.png" in html and "P(PASS)" in html
     assert (out / "histograms" / "REQ-L-001.png").read_bytes().startswith(b"\x89PNG")
