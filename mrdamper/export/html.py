@@ -7,11 +7,13 @@ threshold, margin, satisfied-by, verified-by, links to evidence plots and diagra
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from html import escape
 from typing import Any
 
 from mrdamper.export.site.tree import walk
-from mrdamper.export.traceability import criterion_label
+from mrdamper.sysml.rules import Finding
+from mrdamper.export.traceability import coverage_lines, criterion_label
 from mrdamper.export.traceability import format_number as _num
 
 COLOURS = {"PASS": "#2e7d32", "FAIL": "#c62828", "ERROR": "#ef6c00", "NOT-VERIFIED": "#757575"}
@@ -48,8 +50,10 @@ def _tree(rows: dict[str, dict[str, Any]]) -> str:
     return "".join(out)
 
 
-def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: str | None = None) -> str:
-    """The page; ``diagrams`` are relative links to rendered views, ``site`` to the site's index."""
+def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: str | None = None,
+                coverage: Sequence[Finding] = ()) -> str:
+    """The page; ``diagrams`` are relative links to rendered views, ``site`` to the site's index,
+    ``coverage`` the findings of the full rule set (listed after the matrix)."""
     rows = {r["id"]: r for r in data["requirements"]}
     s = data["summary"]
     title = f"Traceability: {data['project']} ({data['variant']})"
@@ -76,6 +80,9 @@ def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: s
             f'<td>{escape(", ".join(r["verified_by"]))}</td><td>{evidence}</td></tr>'
         )
     body.append("</table>")
+    body.append("<h2>Coverage findings</h2><ul>")
+    body += [f"<li>{escape(line)}</li>" for line in coverage_lines(coverage)]
+    body.append("</ul>")
     if diagrams:
         body.append("<h2>Diagrams</h2><ul>")
         body += [f'<li><a href="{escape(d)}">{escape(d)}</a></li>' for d in diagrams]

@@ -66,13 +66,13 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
             plot_series(f"{node_id} ({run.project.variant})", result.series, staging / evidence_path(node_id),
                         thresholds=thresholds_on(run, node_id))
         atomic.write_text(staging / "traceability.json", traceability.render_json(data))
-        atomic.write_text(staging / "traceability.md", traceability.render_markdown(data))
+        atomic.write_text(staging / "traceability.md", traceability.render_markdown(data, run.project.coverage))
         atomic.write_text(staging / "traceability.csv", traceability.render_csv(data))
         diagrams = write_diagrams(run.project.model, staging / "diagrams", verdicts=run.verdicts,
                                   evaluation=run.evaluation)
         links = sorted(str(p.relative_to(staging)) for p in diagrams)
-        atomic.write_text(staging / "traceability.html", render_html(data, diagrams=links,
-                                                                       site=f"{SITE_FOLDER}/index.html"))
+        page = render_html(data, diagrams=links, site=f"{SITE_FOLDER}/index.html", coverage=run.project.coverage)
+        atomic.write_text(staging / "traceability.html", page)
         atomic.write_text(staging / "junit.xml", render_junit(data))
         write_site(run, data, staging, baseline)
         files = sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file())
@@ -83,4 +83,4 @@ def update_baseline(run: VerificationRun, data: dict) -> None:
     """Rewrite the project's committed ``reports/traceability.json`` and ``.md`` from ``data``."""
     reports = run.project.root / "reports"
     atomic.write_text(reports / "traceability.json", traceability.render_json(data))
-    atomic.write_text(reports / "traceability.md", traceability.render_markdown(data))
+    atomic.write_text(reports / "traceability.md", traceability.render_markdown(data, run.project.coverage))

@@ -11,9 +11,11 @@ from __future__ import annotations
 import csv
 import io
 import json
+from collections.abc import Sequence
 from dataclasses import asdict
 from typing import Any
 
+from mrdamper.sysml.rules import Finding
 from mrdamper.verify.verdicts import Verdict, summary
 
 SIGNIFICANT = 10
@@ -63,8 +65,17 @@ def criterion_label(row: dict[str, Any]) -> str:
     return "(derived)" if row["children"] else "no criterion"
 
 
-def render_markdown(data: dict[str, Any]) -> str:
-    """The traceability data as Markdown: a summary, the matrix table, then one section per requirement."""
+def coverage_lines(coverage: Sequence[Finding]) -> list[str]:
+    """The coverage findings of the full rule set (vacuous or unverified requirements, idle
+    blocks), one line each, or a line saying there is none."""
+    if not coverage:
+        return ["No coverage finding: every leaf requirement can fail and is verified, every block and case is used."]
+    return [f"{f.rule} {f.element}: {f.message}" for f in coverage]
+
+
+def render_markdown(data: dict[str, Any], coverage: Sequence[Finding] = ()) -> str:
+    """The traceability data as Markdown: a summary, the matrix table, the coverage findings
+    (``coverage``: vacuous or unverified requirements, idle blocks), then one section per requirement."""
     s = data["summary"]
     lines = [
         f"# Traceability matrix: {data['project']} ({data['variant']})",
@@ -82,6 +93,7 @@ def render_markdown(data: dict[str, Any]) -> str:
             f"{format_number(r['margin'])} | {_pct(r['relative_margin'])} | {', '.join(r['satisfied_by']) or '—'} | "
             f"{', '.join(r['verified_by']) or '—'} |"
         )
+    lines += ["", "## Coverage findings", "", *(f"- {line}" for line in coverage_lines(coverage))]
     lines += ["", "## Requirements", ""]
     for r in data["requirements"]:
         lines.append(f"### {r['id']} — {r['name']} — {r['status']}" if r["name"] else f"### {r['id']} — {r['status']}")

@@ -38,3 +38,20 @@ def test_names_and_an_unmeasured_leaf_appear_in_every_report(springmass: Path, t
     html = (out / "traceability.html").read_text()
     assert "<td>Natural frequency</td>" in html and "<td>Unmeasured leaf</td>" in html and "no criterion" in html
     assert "Natural frequency" in terminal and "Unmeasured leaf" in terminal
+
+
+def test_the_markdown_and_html_reports_list_the_coverage_findings(springmass: Path, tmp_path: Path):
+    reqs = springmass / "requirements" / "reqs.yaml"
+    reqs.write_text(reqs.read_text() + """  - id: REQ-T-VAC
+    text: The stiffness shall be at least 1 kN/m.
+    derived_from: [REQ-T-000]
+    satisfied_by: [Oscillator]
+    verified_by: [PAR-FREQ]
+    criterion: "Oscillator.stiffness >= 1 kN/m"
+""")
+    out = tmp_path / "out"
+    main(["verify", "--project", str(springmass), "--out", str(out)])
+    finding = "MR-015 REQ-T-VAC: cannot fail: its criterion reads the declared input Oscillator.stiffness"
+    markdown = (out / "traceability.md").read_text()
+    assert "## Coverage findings" in markdown and finding in markdown
+    assert finding in (out / "traceability.html").read_text()
