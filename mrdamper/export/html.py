@@ -12,9 +12,9 @@ from html import escape
 from typing import Any
 
 from mrdamper.export.site.tree import walk
-from mrdamper.sysml.rules import Finding
 from mrdamper.export.traceability import coverage_lines, criterion_label
 from mrdamper.export.traceability import format_number as _num
+from mrdamper.sysml.rules import Finding
 
 COLOURS = {"PASS": "#2e7d32", "FAIL": "#c62828", "ERROR": "#ef6c00", "NOT-VERIFIED": "#757575"}
 

@@ -22,8 +22,8 @@ from mrdamper.export.traceability import criterion_label, format_number
 
 HISTOGRAM_FOLDER = "histograms"
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
-CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified", "p_pass",
-               "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
+CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
+               "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
                "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "sensitivity_on")
 
 
@@ -46,8 +46,8 @@ def render_json(data: dict[str, Any]) -> str:
 def _row(r: dict[str, Any]) -> list[Any]:
     value, margin = r["value_quantiles"] or {}, r["margin_quantiles"] or {}
     driver = r["sensitivity"]["driver"] or {}
-    return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"], r["errors"],
-            r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
+    return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"],
+            r["errors"], r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
             margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"),
             r["sensitivity"]["on"]]
@@ -185,7 +185,8 @@ def render_html(data: dict[str, Any]) -> str:
         f"seed {plan['seed']}. Driver: {escape(method)}. Targets: {s['targets']} ({s['met']} met, {s['missed']} "
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target).</p>",
         "<h2>P(PASS)</h2>",
-        "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th><th>target</th>"
+        "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
+        "<th>target</th>"
         "<th>target</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th><th>margin p05</th>"
         "<th>unit</th><th>errors</th><th>driver</th></tr>",
         *(_requirement_row(r) for r in data["requirements"]), "</table>",

@@ -96,7 +96,8 @@ def render_markdown(data: dict[str, Any], coverage: Sequence[Finding] = ()) -> s
     lines += ["", "## Coverage findings", "", *(f"- {line}" for line in coverage_lines(coverage))]
     lines += ["", "## Requirements", ""]
     for r in data["requirements"]:
-        lines.append(f"### {r['id']} — {r['name']} — {r['status']}" if r["name"] else f"### {r['id']} — {r['status']}")
+        title = f"{r['id']} — {r['name']}" if r["name"] else r["id"]
+        lines.append(f"### {title} — {r['status']}")
         lines.append("")
         lines.append(f"{r['text']}")
         lines.append("")

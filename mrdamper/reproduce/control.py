@@ -62,9 +62,10 @@ def _realizable_section() -> list[str]:
     step = {r.parameter: r.value for r in run.evaluation.nodes["AN-SKY-STEP"].inputs}
     out += [
         "",
-        f"The model's skyhook gain is the PID's K_d ({step['skyhook_damping']:.0f} N s/m). Every law but the band-limited",
-        "skyhook loses road holding on the 3.3 Hz sine; on the raw body velocity a smaller gain loses less of it",
-        "and gains less comfort where the body resonance is excited. The model's law (AN-SKY-*) is the band-limited skyhook: the same",
+        f"The model's skyhook gain is the PID's K_d ({step['skyhook_damping']:.0f} N s/m). Every law but the",
+        "band-limited skyhook loses road holding on the 3.3 Hz sine; on the raw body velocity a smaller gain",
+        "loses less of it and gains less comfort where the body resonance is excited. The model's law",
+        "(AN-SKY-*) is the band-limited skyhook: the same",
         f"gain on the body velocity through a first-order low-pass at {step['skyhook_corner']:.3f} Hz, the car's",
         "transmissibility crossover sqrt(2) f_body (PAR-SKYHOOK-BAND), so that it asks for damping where damping",
         "lowers the body's transmissibility and for little above it.",
