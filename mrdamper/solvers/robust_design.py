@@ -11,8 +11,9 @@ sampling (not by linearization):
    ``max(0, m_nominal - mean(m)) + k std(m)`` (the first term is the bias of one-sided inputs:
    a warm coil only lowers the current);
 2. rerun :func:`~mrdamper.solvers.optimization.optimize` on the problem with each limit moved
-   inward by its shift: F_off >= F_min + s, F_on >= F_on,min + s, B_gap and B_steel <= 1.5 T - s,
-   J <= 12 A/mm^2 - s, D <= 80 mm - s, every design variable k sigma inside the envelope. The
+   inward by its shift: F_off >= F_min + s, F_on >= F_on,min + s, B_gap and B_steel <= B_max - s,
+   J <= J_max - s, D <= D_max - s (the :class:`~mrdamper.solvers.design_limits.DesignLimits`; by
+   default 1.5 T, 12 A/mm^2, 80 mm), every design variable k sigma inside the envelope. The
    off-state cap (the 5 % window of section 4.2, a ride-comfort preference, no requirement)
    follows the raised floor: cap = 1.05 x (F_min + s);
 3. repeat from 1 at the new design until the shifts change by less than ``rtol`` (the spreads

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from mrdamper.cli import main
@@ -152,7 +154,7 @@ def test_the_band_limited_skyhook_is_cut_at_the_cars_crossover_in_every_realizab
     for run in (base, heavier):
         values = run.evaluation.values
         corner = values["PAR-SKYHOOK-BAND.corner"].value
-        assert corner == pytest.approx((2.0 * values[spring].value / values[mass].value) ** 0.5 / (2 * 3.141592653589793),
+        assert corner == pytest.approx(math.sqrt(2.0 * values[spring].value / values[mass].value) / (2 * math.pi),
                                        rel=1e-12)
         for case in ("AN-SKY-STEP", "AN-SKY-SINE", "AN-SKY-ISO"):
             inputs = {r.parameter: r.value for r in run.evaluation.nodes[case].inputs}
