@@ -1,11 +1,13 @@
 """Speed of robust verification on the built-in project (default study, optimized variant).
 
-Prints, with ``python benchmarks/robust.py [--per-worker N] [--repeat K] [--full]``:
+Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--repeat K] [--full]``:
 
-1. the cost of one sample against one warm deterministic evaluation (numba kernels compiled,
-   no cached result) of every requirement, in this process, with the study's held usages (the
-   PID design) and with nothing held, and the share of a sample the FEM cross-check of the
-   magnetics takes (the usages typed ``MagneticsCrossCheck``: three currents of one geometry);
+1. the cost of one sample of a batch against one warm deterministic evaluation (numba kernels
+   compiled, no cached result) of every requirement, in this process, with nothing held and
+   with the study's held usages (the PID design, the skyhook band), against the target (within
+   3 x the warm evaluation divided by the number of requirements), and the share of a sample
+   the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
+   currents of one geometry), in one batch and in a loop of one evaluation per sample;
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
    and the nominal design evaluated before the clock starts, the start-up printed apart), the
@@ -47,6 +49,7 @@ from mrdamper.verify.verdicts import judge  # noqa: E402
 TARGET_SAMPLES = 1000
 TARGET_SECONDS = 300.0
 TARGET_SPEEDUP = 1.7
+TARGET_SAMPLE_FACTOR = 3.0
 FEM_BLOCK = "MagneticsCrossCheck"  # model/magnetics_check.py: network against the axisymmetric FEM
 
 
@@ -59,7 +62,7 @@ def _samples(count: int) -> tuple[Study, np.ndarray]:
 
 
 def per_sample_cost(count: int) -> None:
-    """Item 1: one sample against one warm evaluation of every requirement."""
+    """Item 1: one sample (of one batch of ``count``) against one warm evaluation of every requirement."""
     started = time.perf_counter()
     base = nominal(None, None)
     print(f"load + nominal evaluation: {time.perf_counter() - started:.1f} s "
@@ -72,33 +75,43 @@ def per_sample_cost(count: int) -> None:
     n = len(base.requirement_ids)
     print(f"one warm evaluation of every requirement, no cached result: {verify_s:.2f} s "
           f"({1e3 * verify_s / n:.1f} ms per requirement)")
-    for held in (study.held, ()):
+    sample_s = 0.0
+    for held in ((), study.held):
         prepared(None, None, study.paths, held)
         started = time.perf_counter()
         evaluate_batch(BatchTask(None, None, study.paths, held, inputs, 0))
         sample_s = (time.perf_counter() - started) / count
-        print(f"one sample of every requirement, holding {', '.join(held) or 'nothing'} ({count} samples, this "
-              f"process): {sample_s:.2f} s ({1e3 * sample_s / n:.1f} ms per requirement) = "
+        print(f"one sample of every requirement, holding {', '.join(held) or 'nothing'} (one batch of {count}, "
+              f"this process): {sample_s:.3f} s ({1e3 * sample_s / n:.1f} ms per requirement) = "
               f"{sample_s / verify_s:.2f} x the warm evaluation")
+    target_s = TARGET_SAMPLE_FACTOR * verify_s / n
+    print(f"target: a sample within {TARGET_SAMPLE_FACTOR:g} x the warm evaluation / its {n} requirements = "
+          f"{1e3 * target_s:.0f} ms; the study's sample: {1e3 * sample_s:.0f} ms, "
+          f"{'met' if sample_s <= target_s else 'not met'} ({sample_s / target_s:.1f} x the target)")
     fem_share(study, inputs)
 
 
 def fem_share(study: Study, inputs: np.ndarray) -> None:
     """The time of the FEM cross-check usages per sample (one geometry, its currents; the study's
-    held usages) and their share of the sample, from the evaluator's own node times."""
+    held usages) and their share of the sample, from the evaluator's own node times, in one batch
+    and in a loop of one evaluation per sample (no batch function: every field solved from A = 0)."""
     ready = prepared(None, None, study.paths, study.held)
     fem = [u.id for u in ready.model.elements(ConstraintUsage) if u.type == FEM_BLOCK]
-    fem_s = total_s = 0.0
-    for row in inputs:
-        overrides = {p: float(v) for p, v in zip(study.paths, row, strict=True)}
+    samples = [{p: float(v) for p, v in zip(study.paths, row, strict=True)} for row in inputs]
+    for how in ("one batch", "a loop of evaluations"):
         started = time.perf_counter()
-        cache = SampleCache(ready.nominal.cache)
-        evaluation = Evaluator(cache=cache).evaluate(ready.model, overrides)  # type: ignore[arg-type]
-        judge(ready.model, evaluation)
-        total_s += time.perf_counter() - started
-        fem_s += sum(evaluation.nodes[i].seconds for i in fem if evaluation.nodes[i].computed)
-    print(f"FEM cross-check ({len(fem)} currents of one geometry, {', '.join(sorted(fem))}): "
-          f"{fem_s / len(inputs):.3f} s per sample = {100 * fem_s / total_s:.0f} % of the sample")
+        if how == "one batch":
+            evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
+            evaluations = evaluator.evaluate_batch(ready.model, samples)
+        else:
+            evaluations = [Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False).evaluate(  # type: ignore[arg-type]
+                ready.model, sample) for sample in samples]
+        for evaluation in evaluations:
+            judge(ready.model, evaluation)
+        total_s = (time.perf_counter() - started) / len(samples)
+        fem_s = sum(e.nodes[i].seconds for e in evaluations for i in fem if e.nodes[i].computed) / len(samples)
+        print(f"{how}: {1e3 * total_s:.0f} ms a sample, of which the FEM cross-check ({len(fem)} currents of "
+              f"one geometry, {', '.join(sorted(fem))}) {1e3 * fem_s:.0f} ms = {100 * fem_s / total_s:.0f} %")
 
 
 def throughput(workers: int, count: int, repeat: int = 1) -> float:
@@ -126,11 +139,12 @@ def throughput(workers: int, count: int, repeat: int = 1) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--per-worker", type=int, default=8, help="samples per worker in the timed runs")
+    parser.add_argument("--per-sample", type=int, default=4, help="samples (one batch: the default plan's 4) in the per-sample cost")
+    parser.add_argument("--per-worker", type=int, default=16, help="samples per worker in the timed runs")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per cluster (the best is kept)")
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()
-    per_sample_cost(4)
+    per_sample_cost(args.per_sample)
     one = throughput(1, args.per_worker, args.repeat)
     two = throughput(2, 2 * args.per_worker, args.repeat)
     print(f"2 workers / 1 worker: {two / one:.2f} x (target >= {TARGET_SPEEDUP})")

@@ -5,7 +5,14 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 
 from mrdamper.sysml.domains import Domain
-from mrdamper.sysml.elements import Binding, ConstraintBlock, ConstraintUsage, Parameter, ValueProperty
+from mrdamper.sysml.elements import (
+    BatchFunction,
+    Binding,
+    ConstraintBlock,
+    ConstraintUsage,
+    Parameter,
+    ValueProperty,
+)
 
 
 def value(name: str, unit: str, default: float | None = None, doc: str = "",
@@ -40,13 +47,15 @@ def constraint(
     name: str = "",
     defaults: Mapping[str, str] | None = None,
     requires: tuple[str, ...] = (),
+    batch: BatchFunction | None = None,
 ) -> ConstraintBlock:
     """A constraint block: ``inputs``/``outputs`` map parameter names to units (None = text) or to
-    a declared :class:`Parameter`; ``defaults`` are its promoted bindings (parameter: value path)."""
+    a declared :class:`Parameter`; ``defaults`` are its promoted bindings (parameter: value path);
+    ``batch`` computes many samples in one call (see :data:`~mrdamper.sysml.elements.BatchFunction`)."""
     params = [u if isinstance(u, Parameter) else Parameter(name=n, direction="in", unit=u) for n, u in inputs.items()]
     params += [Parameter(name=n, direction="out", unit=u) for n, u in outputs.items()]
     return ConstraintBlock(id=id, name=name, doc=doc, equation=equation, parameters=params, function=function,
-                           defaults=dict(defaults or {}), requires=list(requires))
+                           defaults=dict(defaults or {}), requires=list(requires), batch_function=batch)
 
 
 def use(id: str, type: str, owner: str, doc: str = "", name: str = "",

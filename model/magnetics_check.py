@@ -8,10 +8,15 @@ with the axisymmetric nonlinear FEM of :mod:`mrdamper.solvers.fem` (same steel a
 curves, same calibrated fluid), and returns both and their deviation; analyses/magnetics.yaml
 runs it at 0.5, 1 and 2 A for the variant's geometry and ``WorstDeviation`` keeps the largest
 gap deviation for REQ-CMP-020. The cases solve the base mesh only (no refinement check: the
-change on refinement is below 0.03 % for both designs, benchmarks/design.py).
+change on refinement is below 0.03 % for both designs, benchmarks/design.py). Over a batch of
+designs (the robustness study) the field solutions start from the batch's first: Newton's
+tolerance (1e-8 relative) is the same, so the results agree with cold solves to that tolerance.
 """
 
 from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from typing import TYPE_CHECKING, Any
 
 from mrdamper.solvers import valve
 from mrdamper.solvers.fluid import CarlsonFluid
@@ -19,6 +24,9 @@ from mrdamper.sysml.elements import ConstraintBlock
 
 from .blocks import constraint
 from .damper_design import GEOMETRY, GEOMETRY_UNITS, geometry_of
+
+if TYPE_CHECKING:
+    from mrdamper.solvers.fem import FemResult
 
 BINDINGS = {**GEOMETRY, "turns": "MRDamper.Electromagnet.Coil.turns", "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
             "viscosity": "MRDamper.Fluid.viscosity", "yield_scale": "MRDamper.Fluid.yield_scale",
@@ -36,11 +44,36 @@ def _deviation_pct(fast: float, field: float) -> float:
 
 def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,
                  **geometry_values: float) -> dict[str, float]:
+    return _solve(rod_radius, viscosity, yield_scale, current, velocity, **geometry_values)[0]
+
+
+def _cross_check_batch(calls: Sequence[Mapping[str, Any]]) -> list[dict[str, float] | Exception]:
+    """:func:`_cross_check` of each call; the field solutions start from the first one that
+    converges (the same mesh topology: Newton then takes about half the steps). A call that
+    fails is returned as its exception."""
+    results: list[dict[str, float] | Exception] = []
+    start = None
+    for call in calls:
+        try:
+            outputs, field = _solve(**call, start=start)
+        except Exception as err:  # noqa: BLE001 - the evaluator makes it this sample's ERROR
+            results.append(err)
+            continue
+        if start is None:
+            start = field
+        results.append(outputs)
+    return results
+
+
+def _solve(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,
+           start: FemResult | None = None, **geometry_values: float) -> tuple[dict[str, float], FemResult]:
+    """The cross-check's outputs and the field solution they come from."""
     from mrdamper.solvers.fem import solve_axisymmetric  # noqa: PLC0415 - scikit-fem only when run
     geometry = geometry_of(**geometry_values, rod_radius=rod_radius)
     fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
     network = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear")
-    field = solve_axisymmetric(geometry, current, fluid=fluid, velocity_m_per_s=velocity, check_convergence=False)
+    field = solve_axisymmetric(geometry, current, fluid=fluid, velocity_m_per_s=velocity, check_convergence=False,
+                               start=start)
     return {
         "network_gap_flux_density": network.gap_flux_density_t, "fem_gap_flux_density": field.gap_flux_density_t,
         "gap_deviation": _deviation_pct(network.gap_flux_density_t, field.gap_flux_density_t),
@@ -49,7 +82,7 @@ def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, curren
         "network_force": network.total_n, "fem_force": field.force_on_n,
         "force_deviation": _deviation_pct(network.total_n, field.force_on_n),
         "leakage_fraction": field.leakage_fraction,
-    }
+    }, field
 
 
 def _worst(low: float, mid: float, high: float) -> dict[str, float]:
@@ -60,7 +93,7 @@ def constraints() -> list[ConstraintBlock]:
     """The cross-check of the reluctance network against the axisymmetric FEM at one current, and
     the largest of three gap deviations (percent)."""
     return [
-        constraint("MagneticsCrossCheck", _cross_check, name="Reluctance network against the field solution",
+        constraint("MagneticsCrossCheck", _cross_check, batch=_cross_check_batch, name="Reluctance network against the field solution",
                    inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
                            "current": "A", "velocity": "m/s"},
                    outputs=OUTPUTS, defaults=BINDINGS,

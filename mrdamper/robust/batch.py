@@ -3,11 +3,15 @@
 A process (a Dask worker, or the command itself on ``--scheduler serial``) loads the project
 once (:func:`prepared`), evaluates the nominal design once and keeps those results as the base
 of every sample: a node whose inputs a sample does not change (the calibration, a case that
-depends on no sampled value) is then not recomputed. Each sample reads the base through a
-:class:`SampleCache` that keeps the sample's own results only as long as the sample, so memory
-stays flat however many samples a worker runs, and nothing of a sample is written to disk. A sample is one call of the evaluator's public ``evaluate(model, overrides)`` and
-one :func:`mrdamper.verify.verdicts.judge`; the verdicts are reduced to a status code, the value
-and the margin of every requirement.
+depends on no sampled value) is then not recomputed. The samples of a batch are evaluated
+together (:meth:`~mrdamper.sysml.evaluator.Evaluator.evaluate_batch`): node by node, the
+samples a node computes go to its block's batch function in one call (the simulations run in
+one compiled kernel call, the field solutions of a batch start from its first sample's). They
+read the base through a :class:`SampleCache` that keeps the batch's own results (their values:
+the time histories are dropped as each node returns) only as long as the batch, so memory stays
+flat however many samples a worker runs, and nothing of a sample is written to disk. Each sample's verdicts come from one
+:func:`mrdamper.verify.verdicts.judge`, reduced to a status code, the value and the margin of
+every requirement.
 """
 
 from __future__ import annotations
@@ -54,19 +58,19 @@ class ResultStore:
 
 
 class SampleCache:
-    """One sample's view of the nominal results: reads fall through to ``base``; what the sample
-    computes is kept here and dropped with it."""
+    """One batch's view of the nominal results: reads fall through to ``base``; what the batch's
+    samples compute is kept here and dropped with it."""
 
     def __init__(self, base: ResultStore) -> None:
         self._base = base
         self._own: dict[str, Entry] = {}
 
     def get(self, key: str) -> Entry | None:
-        """The sample's own entry of ``key``, else the nominal one, else None."""
+        """The batch's own entry of ``key``, else the nominal one, else None."""
         return self._own.get(key) or self._base.get(key)
 
     def put(self, key: str, entry: Entry) -> None:
-        """Keep a result for the rest of this sample only."""
+        """Keep a result for the rest of this batch only."""
         self._own[key] = entry
 
 
@@ -169,10 +173,10 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     values = np.full((n, r), np.nan)
     margins = np.full((n, r), np.nan)
     messages: dict[str, tuple[int, str]] = {}
-    for row in range(n):
-        overrides = {p: float(v) for p, v in zip(task.paths, task.values[row], strict=True)}
-        cache = SampleCache(ready.nominal.cache)
-        evaluation = Evaluator(cache=cache).evaluate(ready.model, overrides)  # type: ignore[arg-type]
+    samples = [{p: float(v) for p, v in zip(task.paths, row, strict=True)} for row in task.values]
+    evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
+    evaluations = evaluator.evaluate_batch(ready.model, samples)
+    for row, evaluation in enumerate(evaluations):
         for col, verdict in enumerate(judge(ready.model, evaluation)):
             statuses[row, col] = _CODE[verdict.status]
             if verdict.value is not None:

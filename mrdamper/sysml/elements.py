@@ -8,7 +8,7 @@ structure. Owned features (ports, value properties, constraint parameters) have 
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Annotated, Any, ClassVar, Literal
@@ -193,6 +193,9 @@ class Outcome:
 
 
 ConstraintFunction = Callable[..., Mapping[str, float] | Outcome]
+#: A constraint function over a batch: the keyword arguments of each sample in, one result per
+#: sample out (the outputs :data:`ConstraintFunction` would return, or the exception it would raise).
+BatchFunction = Callable[[Sequence[Mapping[str, Any]]], list[Any]]
 
 
 class ConstraintBlock(Element):
@@ -210,6 +213,7 @@ class ConstraintBlock(Element):
     equation: str = ""
     parameters: list[Parameter]
     function: ConstraintFunction = Field(exclude=True)
+    batch_function: BatchFunction | None = Field(default=None, exclude=True)
     defaults: dict[str, str] = Field(default_factory=dict)
     requires: list[str] = Field(default_factory=list)
 

@@ -18,7 +18,7 @@ import inspect
 import json
 import math
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from enum import StrEnum
 from typing import Any
@@ -113,29 +113,41 @@ class Evaluator:
     never meets an old result. Pass one cache (an :class:`EvaluationCache`, or any
     :class:`ResultCache`) to several evaluators to share results (keys hold every input);
     without one each evaluator keeps its own, in memory. ``progress`` is told each node
-    before it is evaluated.
+    before it is evaluated. ``keep_series`` False drops the time histories a node computes (and
+    the measures that point into them) as soon as it returns: what a study of many samples,
+    which needs the values only, keeps in memory.
     """
 
     def __init__(self, code_version: str = "", cache: ResultCache | None = None,
-                 progress: Progress | None = None) -> None:
+                 progress: Progress | None = None, *, keep_series: bool = True) -> None:
         self.code_version = code_version
         self._cache: ResultCache = EvaluationCache() if cache is None else cache
         self._progress = progress
+        self._keep_series = keep_series
 
     def evaluate(self, model: SystemModel, overrides: Mapping[str, float | str] | None = None) -> Evaluation:
         """Evaluate every node. ``overrides`` replace value defaults (in the value's unit)."""
-        values = self._defaults(model, overrides or {})
-        nodes: dict[str, NodeResult] = {}
+        return self.evaluate_batch(model, [overrides or {}])[0]
+
+    def evaluate_batch(self, model: SystemModel, samples: Sequence[Mapping[str, float | str]]) -> list[Evaluation]:
+        """Evaluate every node once for each set of overrides in ``samples``, node by node: the
+        samples a node has to compute go to its block's ``batch_function`` in one call when it has
+        one (to ``function`` one by one otherwise), and samples whose inputs agree are computed once.
+        Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance."""
+        stores = [self._defaults(model, overrides) for overrides in samples]
+        nodes: list[dict[str, NodeResult]] = [{} for _ in stores]
         order = model.usage_order()
         total = sum(len(generation) for generation in order)
+        done = 0
         for generation in order:
             for node_id in generation:
                 if self._progress is not None:
-                    self._progress(node_id, len(nodes), total)
-                result = self._evaluate_node(model, node_id, values)
-                nodes[node_id] = result
-                self._store_outputs(model, result, values)
-        return Evaluation(nodes=nodes, values=values, order=order)
+                    self._progress(node_id, done, total)
+                for k, result in enumerate(self._evaluate_node(model, node_id, stores)):
+                    nodes[k][node_id] = result
+                    self._store_outputs(model, result, stores[k])
+                done += 1
+        return [Evaluation(nodes=n, values=v, order=order) for n, v in zip(nodes, stores, strict=True)]
 
     def inputs(self, model: SystemModel, node_id: str, values: Mapping[str, ValueRecord]) -> list[InputRecord]:
         """What the constraint function of ``node_id`` would be called with, given ``values`` (an
@@ -197,34 +209,81 @@ class Evaluator:
                 inputs.append(InputRecord(param.name, value, param.unit, binding.value))
         return inputs, None
 
-    def _evaluate_node(self, model: SystemModel, node_id: str, values: dict[str, ValueRecord]) -> NodeResult:
+    def _evaluate_node(self, model: SystemModel, node_id: str, stores: list[dict[str, ValueRecord]]) -> list[NodeResult]:
+        """The node's result in each store: cached, failed on its inputs, or computed."""
         usage = model.element(node_id)
         if not isinstance(usage, ConstraintUsage) or usage.type not in model:
-            return NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")
+            return [NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")] * len(stores)
         block = model.element(usage.type)
         if not isinstance(block, ConstraintBlock):
-            return NodeResult(node_id, NodeStatus.ERROR, message=f"{usage.type} is not a constraint block")
-        started = time.perf_counter()
+            return [NodeResult(node_id, NodeStatus.ERROR, message=f"{usage.type} is not a constraint block")] * len(stores)
+        results: list[NodeResult | None] = []
+        pending: dict[str, list[tuple[int, list[InputRecord], float]]] = {}  # key -> (sample, inputs, seconds)
+        for k, values in enumerate(stores):
+            started = time.perf_counter()
+            result, inputs, key = self._prepare(model, usage, block, values, started)
+            results.append(result)
+            if result is None:
+                pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
+        for key, raw, seconds in self._compute(block, [(key, group[0][1]) for key, group in pending.items()]):
+            for k, inputs, prepared in pending[key]:
+                results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared)
+        return results  # type: ignore[return-value]
+
+    def _prepare(self, model: SystemModel, usage: ConstraintUsage, block: ConstraintBlock,
+                 values: dict[str, ValueRecord], started: float) -> tuple[NodeResult | None, list[InputRecord], str]:
+        """The result of a node that needs no computing (an input failed, the cache has it) or
+        None, with the node's inputs and cache key."""
         try:
             inputs, failed = self._gather(model, usage, block, values)
         except MrdamperError as err:
-            return NodeResult(node_id, NodeStatus.ERROR, message=str(err))
+            return NodeResult(usage.id, NodeStatus.ERROR, message=str(err)), [], ""
         if failed is not None:
             failed.inputs = inputs
-            return failed
-        key = self._key(node_id, block, inputs)
+            return failed, inputs, ""
+        key = self._key(usage.id, block, inputs)
         hit = self._cache.get(key)
-        if hit is not None:
-            outputs, series, measures = hit
-            return NodeResult(node_id, NodeStatus.OK, inputs, dict(outputs), dict(series),
-                              time.perf_counter() - started, cached=True, measures=dict(measures))
+        if hit is None:
+            return None, inputs, key
+        outputs, series, measures = hit
+        return NodeResult(usage.id, NodeStatus.OK, inputs, dict(outputs), dict(series),
+                          time.perf_counter() - started, cached=True, measures=dict(measures)), inputs, key
+
+    @staticmethod
+    def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]]) -> list[tuple[str, Any, float]]:
+        """Run the block on each (key, inputs): (key, what the function returned or raised, seconds
+        spent apart from the preparation). A batch that fails as a whole runs sample by sample,
+        so that an error is charged to the sample that causes it."""
+        calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
+        if block.batch_function is not None and len(work) > 1:
+            started = time.perf_counter()
+            raws = _batch_call(block, calls)
+            if raws is not None:
+                share = (time.perf_counter() - started) / len(calls)
+                return [(key, raw, share) for (key, _), raw in zip(work, raws, strict=True)]
+        done = []
+        for (key, _), call in zip(work, calls, strict=True):
+            started = time.perf_counter()
+            try:
+                raw = block.function(**call)
+            except Exception as err:  # noqa: BLE001 - any solver failure becomes an ERROR verdict
+                raw = err
+            done.append((key, raw, time.perf_counter() - started))
+        return done
+
+    def _finish(self, node_id: str, block: ConstraintBlock, key: str, inputs: list[InputRecord], raw: Any,
+                seconds: float) -> NodeResult:
+        """The computed result of a node from what its function returned (kept in the cache) or
+        raised (an ERROR, never cached)."""
         try:
-            raw = block.function(**{i.parameter: i.value for i in inputs})
+            if isinstance(raw, Exception):
+                raise raw
             outputs, series, measures = _outputs(block, raw)
         except Exception as err:  # noqa: BLE001 - any solver failure becomes an ERROR verdict
-            return NodeResult(node_id, NodeStatus.ERROR, inputs, seconds=time.perf_counter() - started,
+            return NodeResult(node_id, NodeStatus.ERROR, inputs, seconds=seconds,
                               message=f"{type(err).__name__}: {err}", computed=True)
-        seconds = time.perf_counter() - started
+        if not self._keep_series:
+            series, measures = {}, {}
         self._cache.put(key, (outputs, series, measures))
         return NodeResult(node_id, NodeStatus.OK, inputs, outputs, series, seconds, measures=measures,
                           computed=True)
@@ -262,6 +321,16 @@ class Evaluator:
             else:
                 origin = result.cause or result.id
                 values[target] = ValueRecord(target, None, unit, origin, result.status, result.message)
+
+
+def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]]) -> list[Any] | None:
+    """What the block's batch function returns for ``calls``; None when it raises or returns a
+    list of another length."""
+    try:
+        raws = block.batch_function(calls)  # type: ignore[misc]
+    except Exception:  # noqa: BLE001 - the caller runs the samples one by one
+        return None
+    return raws if isinstance(raws, list) and len(raws) == len(calls) else None
 
 
 @functools.cache

@@ -52,6 +52,20 @@ def test_the_cross_check_puts_the_b_h_network_beside_the_field_solution(project)
     assert out["gap_deviation"] <= 5.0 and out["leakage_fraction"] > 0.1
 
 
+def test_a_batch_of_designs_gives_each_design_its_own_cross_check(project):
+    block = project.model.element("MagneticsCrossCheck")
+    base = _inputs(thesis_geometry(), 2.0)
+    calls = [base, {**base, "gap": base["gap"] + 5e-5}, {**base, "current": 25.0}, {**base, "piston_radius": 0.0194}]
+    batch = block.batch_function(calls)
+    assert isinstance(batch[2], ParameterError) and batch[2].element == "current_a"  # that sample's error alone
+    for call, together in zip(calls[:2] + calls[3:], batch[:2] + batch[3:], strict=True):
+        alone = block.function(**call)
+        assert together.keys() == alone.keys()
+        for name, value in alone.items():  # the same Newton tolerance from another start
+            assert together[name] == pytest.approx(value, rel=1e-8, abs=1e-12), name
+    assert batch[1]["fem_gap_flux_density"] < batch[0]["fem_gap_flux_density"]  # a wider gap carries less flux
+
+
 def test_the_worst_deviation_is_the_largest_of_the_three(project):
     worst = project.model.element("WorstDeviation").function
     for values in ((1.0, 3.0, 2.0), (3.0, 1.0, 2.0), (1.0, 2.0, 3.0)):

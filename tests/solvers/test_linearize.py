@@ -91,3 +91,13 @@ def test_the_linear_step_force_falls_back_to_python_control_for_a_defective_plan
     fallback = linearize.linear_step_force(duration_s=5.0)
     monkeypatch.undo()
     assert fallback == pytest.approx(linearize.linear_step_force(duration_s=5.0), rel=1e-9)
+
+
+def test_the_exponential_on_a_long_uniform_grid_is_the_direct_one_to_the_rounding_of_its_argument():
+    lam = np.array([-1.0 + 10.0j, -1.0 - 10.0j, -3.0, 0.0, -2.0 + 300.0j])
+    uniform = 0.5 + np.arange(60_001) * 1e-3
+    direct = np.exp(np.outer(uniform, lam))
+    rounding = 8.0 * np.finfo(float).eps * (1.0 + np.abs(np.outer(uniform, lam)))  # of lam t, as a phase
+    assert np.all(np.abs(linearize._exp_grid(uniform, lam) - direct) <= rounding * np.abs(direct))
+    uneven = np.sort(np.random.default_rng(1).uniform(0.0, 60.0, 5_000))  # not a grid: the direct exponential
+    assert np.array_equal(linearize._exp_grid(uneven, lam), np.exp(np.outer(uneven, lam)))

@@ -66,6 +66,7 @@ def solve_axisymmetric(
     far_field_factor: float = FAR_FIELD_FACTOR,
     velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
     check_convergence: bool = True,
+    start: FemResult | None = None,
 ) -> FemResult:
     """Nonlinear axisymmetric FEM of the piston's magnetic circuit at a coil current (A).
 
@@ -84,6 +85,9 @@ def solve_axisymmetric(
     velocity_m_per_s    piston velocity of the force (4.29)-(4.31)
     check_convergence   also solve on one refinement more and report the relative change
                         of the gap flux density, the force and the steel densities
+    start               a solution of a neighbouring design (another geometry, the same
+                        mesh topology): Newton starts from its field instead of A = 0, and
+                        converges to the same tolerance in fewer steps; unused otherwise
     """
     current_a = _checks.in_range("current_a", current_a, 0.0, MAX_CURRENT_A, "A")
     velocity_m_per_s = _checks.finite("velocity_m_per_s", velocity_m_per_s)
@@ -97,7 +101,8 @@ def solve_axisymmetric(
     materials = damper_materials(steel, fluid_curve, VACUUM)
     solved_at = current_a if current_a > 0.0 else LOW_FIELD_CURRENT_A
     coil = {"coil": geometry.coil_turns * solved_at / 2.0}  # the half of the window above the mid-plane
-    base = solve_layout(layout, materials, coil, refinement=refinement, open_sides=DAMPER_OPEN_SIDES)
+    begin = start.solution if start is not None and start.refinement == refinement else None
+    base = solve_layout(layout, materials, coil, refinement=refinement, open_sides=DAMPER_OPEN_SIDES, start=begin)
     options = {"fluid": fluid, "fluid_material": fluid_curve, "velocity_m_per_s": velocity_m_per_s}
     low_field = build_result(base, geometry, solved_at, **options)
     changes = None

@@ -23,7 +23,7 @@ from mrdamper.solvers.fem.magnetostatics import (
     solve_magnetostatics,
 )
 from mrdamper.solvers.fem.materials import reluctivity_of
-from mrdamper.solvers.fem.mesh import Layout, build_mesh, check_breaks
+from mrdamper.solvers.fem.mesh import Layout, RegionMesh, build_mesh, check_breaks
 from mrdamper.solvers.magnetic import MagneticMaterial
 
 #: Fewest cells across every segment of :func:`rectangular_layout` at refinement 0.
@@ -81,16 +81,28 @@ def solve_layout(
 ) -> FieldSolution:
     """A_phi (Wb/m) of a layout: a B-H curve per region, N I (A) per coil region spread
     uniformly over its cross-section, A = 0 on the axis and on the sides not in
-    ``open_sides``. ``start`` (a solution on a coarser refinement of the same layout)
-    is interpolated as Newton's first iterate; the meshes are nested, so it is exact there."""
+    ``open_sides``. ``start`` is Newton's first iterate: a solution on a coarser refinement of
+    the same layout is interpolated (the meshes are nested, so it is exact there); one on a
+    mesh of the same topology (another geometry of the same layout, the same grid counts and
+    regions) is taken dof for dof, at the same grid position; any other start is not used."""
     mesh = build_mesh(layout, refinement)
     density = {name: _checks.finite(name, turns) / region_area(layout, name) for name, turns in ampere_turns.items()}
     initial = None
-    if start is not None:
+    if start is not None and same_topology(start.region_mesh, mesh):
+        initial = start.potential
+    elif start is not None and start.region_mesh.layout == layout and start.region_mesh.refinement < refinement:
         locations = discretisation(mesh).basis.doflocs
         initial = start.potential_at(locations[0], locations[1])
     return solve_magnetostatics(mesh, {name: reluctivity_of(m) for name, m in materials.items()}, density,
                                 initial_potential=initial, open_sides=open_sides)
+
+
+def same_topology(a: RegionMesh, b: RegionMesh) -> bool:
+    """Whether two region meshes have the same grid counts, elements and regions (their
+    dofs then correspond one to one), whatever their coordinates."""
+    return (a.refinement == b.refinement and a.region_names == b.region_names
+            and a.mesh.t.shape == b.mesh.t.shape and np.array_equal(a.mesh.t, b.mesh.t)
+            and np.array_equal(a.element_region, b.element_region))
 
 
 def solenoid_layout(inner_radius_m: float, outer_radius_m: float, length_m: float, box_m: float) -> Layout:

@@ -45,7 +45,9 @@ MAX_REFINEMENT = 4
 #: Meshes :func:`build_mesh` keeps (the most recently used), and the largest it keeps (elements):
 #: a kept mesh holds its discretisation, about 6.5 kB per element (basis, curl tables, Jacobian
 #: sparsity, a factorised zero-field Jacobian); the damper's base mesh has about 1,000 elements.
-CACHED_MESHES = 4
+#: A batch of the robustness study solves its designs (8 by default) one current after another,
+#: so each design's mesh is met again after the batch's others: 16 keep two batches' designs.
+CACHED_MESHES = 16
 CACHED_MESH_ELEMENTS = 5_000
 #: Sides of :func:`damper_layout` with the natural condition: the mid-plane z = 0.
 DAMPER_OPEN_SIDES = ("bottom",)

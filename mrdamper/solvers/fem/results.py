@@ -108,6 +108,7 @@ class FemResult:
     refinement_changes        the same relative change of the gap flux density, the on-state
                               force, the largest steel section mean and the steel peak
                               (None when not checked)
+    solution                  the solved field of the base mesh
     """
 
     geometry: DamperGeometry
@@ -138,6 +139,7 @@ class FemResult:
     relative_change_on_refinement: float | None
     refinement_changes: MappingProxyType | None
     field_map: FieldMap
+    solution: FieldSolution | None = None  # the field itself (a start for a neighbouring geometry)
 
     @property
     def steel_max_t(self) -> float:
@@ -349,6 +351,7 @@ def build_result(
         relative_change_on_refinement=None,
         refinement_changes=None,
         field_map=field_map(solution),
+        solution=solution,
     )
 
 

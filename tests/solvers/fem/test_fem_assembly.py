@@ -138,6 +138,7 @@ def test_equal_layouts_share_one_mesh_and_its_discretisation():
 
 def test_meshes_above_the_cache_limit_are_built_afresh(monkeypatch: pytest.MonkeyPatch):
     layout = damper_layout(thesis_geometry())
+    monkeypatch.setattr(fem_mesh, "_MESHES", type(fem_mesh._MESHES)())  # none kept from an earlier test
     monkeypatch.setattr(fem_mesh, "CACHED_MESH_ELEMENTS", build_mesh(layout, 0).mesh.nelements)
     assert build_mesh(layout, 1) is not build_mesh(layout, 1)  # 4 x the elements: not kept
     assert build_mesh(layout, 0) is build_mesh(layout, 0)

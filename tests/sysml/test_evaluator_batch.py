@@ -1,0 +1,112 @@
+"""The evaluator's batch path: the same results as one evaluation per sample, one batch call per node."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pytest
+
+from mrdamper.sysml.assembly import assemble
+from mrdamper.sysml.elements import (
+    Binding,
+    Block,
+    ConstraintBlock,
+    ConstraintUsage,
+    Outcome,
+    Parameter,
+    ValueProperty,
+)
+from mrdamper.sysml.evaluator import Evaluation, Evaluator, NodeStatus
+from mrdamper.sysml.graph import SystemModel
+
+
+def _square(x: float) -> dict[str, float]:
+    if x < 0.0:
+        raise ValueError("x must not be negative")
+    return {"y": x * x}
+
+
+class Batch:
+    """A batch function of :func:`_square` that records its calls (and can fail as a whole)."""
+
+    def __init__(self, fail: bool = False) -> None:
+        self.calls: list[list[float]] = []
+        self.fail = fail
+
+    def __call__(self, calls: Sequence[Mapping[str, Any]]) -> list[Any]:
+        self.calls.append([c["x"] for c in calls])
+        if self.fail:
+            raise RuntimeError("the whole batch fails")
+        out: list[Any] = []
+        for call in calls:
+            try:
+                out.append(_square(**call))
+            except ValueError as err:
+                out.append(err)
+        return out
+
+
+def _model(batch: Batch | None) -> SystemModel:
+    """B.x -> U (y = x^2, batched) -> V (y = U.y^2, not batched)."""
+    def params() -> list[Parameter]:
+        return [Parameter(name="x", unit="m"), Parameter(name="y", direction="out", unit="m")]
+
+    return assemble("t", [
+        Block(id="B", values=[ValueProperty(name="x", unit="m", default=2.0)]),
+        ConstraintBlock(id="C", function=_square, batch_function=batch, parameters=params()),
+        ConstraintBlock(id="D", function=_square, parameters=params()),
+        ConstraintUsage(id="U", type="C", bindings=[Binding(parameter="x", value="B.x")]),
+        ConstraintUsage(id="V", type="D", bindings=[Binding(parameter="x", value="U.y")]),
+    ])[0]
+
+
+SAMPLES = [{"B.x": 1.0}, {"B.x": 3.0}, {"B.x": -1.0}, {"B.x": 1.0}, {"B.x": math.nan}]
+
+
+def _summary(evaluation: Evaluation) -> dict[str, tuple[NodeStatus, float | None]]:
+    return {path: (record.status, record.value) for path, record in evaluation.values.items()
+            if path.startswith(("U.", "V."))}
+
+
+@pytest.mark.parametrize("fail", [False, True], ids=["batched", "batch-fails-runs-one-by-one"])
+def test_a_batch_gives_what_one_evaluation_per_sample_gives(fail: bool):
+    batch = Batch(fail=fail)
+    together = Evaluator().evaluate_batch(_model(batch), SAMPLES)
+    alone = [Evaluator().evaluate(_model(None), sample) for sample in SAMPLES]
+    assert [_summary(e) for e in together] == [_summary(e) for e in alone]
+    assert together[1].values["V.y"].value == 81.0
+    assert together[2].nodes["U"].status is NodeStatus.ERROR and "must not be negative" in together[2].nodes["U"].message
+    assert together[4].nodes["U"].status is NodeStatus.ERROR  # a NaN input never reaches the function
+    assert batch.calls == [[1.0, 3.0, -1.0]]  # one call for the node, equal inputs once, the NaN kept out
+
+
+def test_a_failed_sample_is_not_cached_and_a_computed_one_is():
+    batch = Batch()
+    evaluator = Evaluator()
+    evaluator.evaluate_batch(_model(batch), SAMPLES[:3])
+    again = evaluator.evaluate_batch(_model(batch), SAMPLES[:3])
+    assert [e.nodes["U"].cached for e in again] == [True, True, False]
+    assert batch.calls == [[1.0, 3.0, -1.0]]  # the error alone is retried, by the plain function
+    assert again[2].nodes["U"].status is NodeStatus.ERROR
+
+
+def test_a_batch_function_of_the_wrong_length_is_not_trusted():
+    model = _model(None)
+    model.element("C").batch_function = lambda calls: [{"y": 0.0}]  # one result for any batch
+    results = Evaluator().evaluate_batch(model, SAMPLES[:2])
+    assert [e.values["U.y"].value for e in results] == [1.0, 9.0]
+
+
+@pytest.mark.parametrize("keep", [True, False])
+def test_an_evaluator_that_keeps_no_series_keeps_the_values_alone(keep: bool):
+    model = _model(None)
+    model.element("D").function = lambda x: Outcome(values={"y": x}, series={"t": np.arange(3.0)}, measures={"y": "t"})
+    evaluator = Evaluator(keep_series=keep)
+    first = evaluator.evaluate_batch(model, SAMPLES[:2])
+    node = first[1].nodes["V"]
+    assert node.outputs == {"y": 9.0}
+    assert (set(node.series), node.measures) == (({"t"}, {"y": "t"}) if keep else (set(), {}))
+    assert set(evaluator.evaluate(model, SAMPLES[1]).nodes["V"].series) == ({"t"} if keep else set())
