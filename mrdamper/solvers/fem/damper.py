@@ -86,8 +86,10 @@ def solve_axisymmetric(
     check_convergence   also solve on one refinement more and report the relative change
                         of the gap flux density, the force and the steel densities
     start               a solution of a neighbouring design (another geometry, the same
-                        mesh topology): Newton starts from its field instead of A = 0, and
-                        converges to the same tolerance in fewer steps; unused otherwise
+                        mesh topology): the iteration starts from its field instead of A = 0
+                        and steps with its factorised Jacobian while that contracts (see
+                        :func:`~mrdamper.solvers.fem.magnetostatics.solve_magnetostatics`),
+                        to the same tolerance; unused otherwise
     """
     current_a = _checks.in_range("current_a", current_a, 0.0, MAX_CURRENT_A, "A")
     velocity_m_per_s = _checks.finite("velocity_m_per_s", velocity_m_per_s)

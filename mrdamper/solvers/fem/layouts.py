@@ -84,17 +84,19 @@ def solve_layout(
     ``open_sides``. ``start`` is Newton's first iterate: a solution on a coarser refinement of
     the same layout is interpolated (the meshes are nested, so it is exact there); one on a
     mesh of the same topology (another geometry of the same layout, the same grid counts and
-    regions) is taken dof for dof, at the same grid position; any other start is not used."""
+    regions) is taken dof for dof, at the same grid position, and its factorised Jacobian is
+    stepped with while it contracts the residual (:func:`solve_magnetostatics`); any other
+    start is not used."""
     mesh = build_mesh(layout, refinement)
     density = {name: _checks.finite(name, turns) / region_area(layout, name) for name, turns in ampere_turns.items()}
-    initial = None
+    initial, factor = None, None
     if start is not None and same_topology(start.region_mesh, mesh):
-        initial = start.potential
+        initial, factor = start.potential, start.factor
     elif start is not None and start.region_mesh.layout == layout and start.region_mesh.refinement < refinement:
         locations = discretisation(mesh).basis.doflocs
         initial = start.potential_at(locations[0], locations[1])
     return solve_magnetostatics(mesh, {name: reluctivity_of(m) for name, m in materials.items()}, density,
-                                initial_potential=initial, open_sides=open_sides)
+                                initial_potential=initial, initial_factor=factor, open_sides=open_sides)
 
 
 def same_topology(a: RegionMesh, b: RegionMesh) -> bool:

@@ -33,7 +33,10 @@ are those of the same weak form (tests/solvers/fem/test_fem_assembly.py checks t
 against scikit-fem's). The first step from A = 0 solves with the Jacobian at zero field, which
 depends on each region's initial reluctivity and not on the current: its factorisation is kept
 with the discretisation, so the currents of one geometry factorise it once (the same matrix,
-hence the same factors and the same bits, whichever current comes first).
+hence the same factors and the same bits, whichever current comes first). A solve started from a
+neighbouring design's field on the same mesh topology steps with that design's factorised
+Jacobian (a chord method: one triangular solve a step) while each step leaves at most a quarter
+of the residual, and falls back to Newton otherwise; it stops at the same tolerance.
 """
 
 from __future__ import annotations
@@ -56,6 +59,9 @@ from mrdamper.solvers.fem.mesh import RegionMesh
 NEWTON_TOLERANCE = 1e-8  # relative residual ||R|| / ||F||
 MAX_NEWTON_ITERATIONS = 40
 MAX_STEP_HALVINGS = 12
+#: A chord step (a neighbour's factorised Jacobian) is kept when it leaves at most this share of
+#: the residual; measured from the optimized damper's field on geometries 1-2 % away: 1/40-1/100.
+CHORD_CONTRACTION = 0.25
 INTEGRATION_ORDER = 5  # 3 x 3 Gauss points: exact for the linear problem on rectangles
 #: Factorised zero-field Jacobians a discretisation keeps (one per set of materials and open sides).
 KEPT_ZERO_FIELD_FACTORS = 2
@@ -204,8 +210,12 @@ def discretisation(region_mesh: RegionMesh) -> Discretisation:
 class FieldSolution:
     """A converged field: the potential A_phi (Wb/m) at the degrees of freedom of ``basis``.
 
-    iterations          Newton steps taken
+    iterations          steps taken (Newton's and chord steps)
     relative_residual   final ||R|| / ||F|| (0 when there is no source)
+    factor              the factorised Jacobian of the last step (the one given to the solve
+                        when every step used it; None without either): a neighbouring
+                        design's solve on the same mesh topology can step with it
+    factorisations      Jacobians factorised by this solve
     """
 
     region_mesh: RegionMesh
@@ -214,6 +224,8 @@ class FieldSolution:
     reluctivity: tuple[Reluctivity, ...]
     iterations: int
     relative_residual: float
+    factor: SuperLU | None = None
+    factorisations: int = 0
 
     @property
     def dofs(self) -> int:
@@ -370,14 +382,20 @@ class _Newton:
         # symmetric positive definite: minimum degree on A^T + A, symmetric pivoting
         return splu(self.jacobian(fields), permc_spec="MMD_AT_PLUS_A", options={"SymmetricMode": True})
 
-    def step(self, fields: dict[str, np.ndarray], residual: np.ndarray, *, at_zero: bool = False) -> np.ndarray:
-        """Newton increment (zero on the Dirichlet boundary); ``at_zero`` when ``fields`` are those
-        of A = 0, whose factorised Jacobian the discretisation keeps."""
-        increment = np.zeros_like(residual)
+    def step(self, fields: dict[str, np.ndarray], residual: np.ndarray, *,
+             at_zero: bool = False) -> tuple[np.ndarray, SuperLU]:
+        """Newton increment (zero on the Dirichlet boundary) and the factorised Jacobian it used;
+        ``at_zero`` when ``fields`` are those of A = 0, whose factorisation the discretisation keeps."""
         if at_zero:
             lu = self.disc.zero_field_factor(self.zero_field_key, lambda: self.factorise(fields))
         else:
             lu = self.factorise(fields)
+        return self.solve_with(lu, residual), lu
+
+    def solve_with(self, lu: SuperLU, residual: np.ndarray) -> np.ndarray:
+        """The increment -J^-1 R on the free dofs (zero on the Dirichlet boundary) with the
+        factorised ``lu`` of a Jacobian J."""
+        increment = np.zeros_like(residual)
         increment[self.free] = lu.solve(-residual[self.free])
         return increment
 
@@ -388,6 +406,7 @@ def solve_magnetostatics(
     current_density_a_per_m2: Mapping[str, float],
     *,
     initial_potential: np.ndarray | None = None,
+    initial_factor: SuperLU | None = None,
     open_sides: tuple[str, ...] = (),
     tolerance: float = NEWTON_TOLERANCE,
     max_iterations: int = MAX_NEWTON_ITERATIONS,
@@ -397,7 +416,11 @@ def solve_magnetostatics(
     domain (``"bottom"``, ``"top"``, ``"outer"``) not named in ``open_sides``.
 
     ``initial_potential`` (dofs of the same basis) starts Newton elsewhere than A = 0;
-    ``tolerance`` is the relative residual ||R|| / ||F|| at which Newton stops.
+    ``initial_factor`` (a neighbouring solution's :attr:`FieldSolution.factor`, on the same free
+    dofs) is stepped with, in place of a factorisation per step, while each step cuts the
+    residual to :data:`CHORD_CONTRACTION` of itself (a chord method), and Newton takes over at
+    the first that does not; ``tolerance`` is the relative residual ||R|| / ||F|| at which the
+    iteration stops, whichever steps it took.
     """
     materials, element_current = _check_regions(region_mesh, reluctivity, current_density_a_per_m2)
     _checks.in_range("tolerance", tolerance, 1e-14, 1e-2)
@@ -412,13 +435,24 @@ def solve_magnetostatics(
     potential[newton.fixed] = 0.0
     fields = newton.fields(potential)
     residual, norm = newton.residual(fields)
+    chord = initial_factor if initial_factor is not None and initial_factor.shape == (newton.free.size,) * 2 else None
+    factor, factorisations = chord, 0
     for iteration in range(max_iterations + 1):
         if norm <= tolerance * source:
             return FieldSolution(region_mesh, basis, potential, materials, iteration,
-                                 norm / source if source > 0.0 else 0.0)
+                                 norm / source if source > 0.0 else 0.0, factor, factorisations)
         if iteration == max_iterations:
             break
-        increment = newton.step(fields, residual, at_zero=iteration == 0 and not potential.any())
+        if chord is not None:
+            trial = potential + newton.solve_with(chord, residual)
+            trial_fields = newton.fields(trial)
+            trial_residual, trial_norm = newton.residual(trial_fields)
+            if trial_norm <= CHORD_CONTRACTION * norm:
+                potential, fields, residual, norm = trial, trial_fields, trial_residual, trial_norm
+                continue
+            chord = None  # the neighbour's Jacobian no longer contracts: Newton from this iterate
+        increment, factor = newton.step(fields, residual, at_zero=iteration == 0 and not potential.any())
+        factorisations += 1
         for halving in range(MAX_STEP_HALVINGS + 1):
             alpha = 0.5**halving
             trial = potential + alpha * increment
