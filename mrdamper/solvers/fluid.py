@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 from typing import Protocol, runtime_checkable
 
 from scipy.optimize import brentq
@@ -62,6 +63,34 @@ def carlson_flux_density(field_a_per_m: float, volume_fraction: float) -> float:
     return sign * (1.91 * volume_fraction**1.133 * (1.0 - math.exp(-10.97 * MU0 * h)) + MU0 * h)
 
 
+@dataclass(frozen=True)
+class CarlsonCurve:
+    """Carlson's B-H curve of an MR fluid of volume fraction ``volume_fraction``: the magnetic
+    material the fluid is, which depends on nothing else of the fluid (not its viscosity nor its
+    yield-stress factor), so that fluids that differ only there share one curve."""
+
+    volume_fraction: float
+    name: str = "MR fluid B-H curve (Carlson fit)"
+
+    def flux_density_t(self, field_a_per_m: float) -> float:
+        """B in T at H in A/m, Carlson's curve."""
+        return carlson_flux_density(field_a_per_m, self.volume_fraction)
+
+    def field_from_flux_density(self, flux_density_t: float) -> float:
+        """H in A/m giving B in T (inverse of the monotone B-H curve, by Brent's method)."""
+        b = abs(flux_density_t)
+        if b == 0.0:
+            return 0.0
+        sign = 1.0 if flux_density_t > 0 else -1.0
+        h = brentq(lambda h: self.flux_density_t(h) - b, 0.0, b / MU0, xtol=1e-9, rtol=1e-13)
+        return sign * h
+
+    @property
+    def initial_relative_permeability(self) -> float:
+        """dB/dH / mu0 at H = 0: 1 + 1.91 phi^1.133 * 10.97."""
+        return 1.0 + 1.91 * self.volume_fraction**1.133 * 10.97
+
+
 @dataclass(frozen=True, kw_only=True)
 class CarlsonFluid:
     """LORD MRF-132DG by Carlson's formulas (volume fraction about 0.32).
@@ -99,23 +128,23 @@ class CarlsonFluid:
         return self.yield_scale * 271700.0 * self.volume_fraction**1.5239
 
     # --- magnetic material protocol (see mrdamper.solvers.magnetic) ---
+    @cached_property
+    def magnetic_curve(self) -> CarlsonCurve:
+        """The fluid's B-H curve alone (equal for every viscosity and yield-stress factor)."""
+        return CarlsonCurve(self.volume_fraction)
+
     def flux_density_t(self, field_a_per_m: float) -> float:
         """B in T at H in A/m, Carlson's curve."""
-        return carlson_flux_density(field_a_per_m, self.volume_fraction)
+        return self.magnetic_curve.flux_density_t(field_a_per_m)
 
     def field_from_flux_density(self, flux_density_t: float) -> float:
         """H in A/m giving B in T (inverse of the monotone B-H curve, by Brent's method)."""
-        b = abs(flux_density_t)
-        if b == 0.0:
-            return 0.0
-        sign = 1.0 if flux_density_t > 0 else -1.0
-        h = brentq(lambda h: self.flux_density_t(h) - b, 0.0, b / MU0, xtol=1e-9, rtol=1e-13)
-        return sign * h
+        return self.magnetic_curve.field_from_flux_density(flux_density_t)
 
     @property
     def initial_relative_permeability(self) -> float:
         """dB/dH / mu0 at H = 0: 1 + 1.91 phi^1.133 * 10.97."""
-        return 1.0 + 1.91 * self.volume_fraction**1.133 * 10.97
+        return self.magnetic_curve.initial_relative_permeability
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -44,3 +44,16 @@ def test_negative_viscosity_is_rejected_naming_it():
     with pytest.raises(ParameterError) as info:
         CarlsonFluid(viscosity_pa_s=-1.0)
     assert info.value.element == "viscosity_pa_s"
+
+
+def test_the_bh_curve_depends_on_the_volume_fraction_alone():
+    """Fluids of another viscosity or yield-stress factor share one B-H curve (one FEM table)."""
+    from mrdamper.solvers.fem.materials import reluctivity_of  # noqa: PLC0415
+
+    nominal, spread = CarlsonFluid(), CarlsonFluid(viscosity_pa_s=0.09, yield_scale=1.2)
+    assert spread.magnetic_curve == nominal.magnetic_curve
+    assert reluctivity_of(spread.magnetic_curve) is reluctivity_of(nominal.magnetic_curve)
+    assert CarlsonFluid(volume_fraction=0.4).magnetic_curve != nominal.magnetic_curve
+    for b in (0.1, 0.5, 0.9):
+        assert spread.field_from_flux_density(b) == nominal.magnetic_curve.field_from_flux_density(b)
+        assert spread.flux_density_t(1e5) == nominal.magnetic_curve.flux_density_t(1e5)

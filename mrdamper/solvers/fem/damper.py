@@ -54,6 +54,15 @@ def damper_materials(steel: MagneticMaterial, fluid: MagneticMaterial,
     return out
 
 
+def _curve_of(fluid: FluidModel) -> MagneticMaterial:
+    """The B-H curve of a fluid: its ``magnetic_curve``, else the fluid itself when it is a
+    magnetic material, else Carlson's MRF-132DG curve."""
+    curve = getattr(fluid, "magnetic_curve", None)
+    if curve is not None:
+        return curve
+    return fluid if hasattr(fluid, "field_from_flux_density") else CarlsonFluid().magnetic_curve  # type: ignore[return-value]
+
+
 def solve_axisymmetric(
     geometry: DamperGeometry,
     current_a: float,
@@ -79,8 +88,9 @@ def solve_axisymmetric(
     fluid               MR fluid: yield stress (4.28) and viscosity (4.29); the calibrated
                         fluid of :func:`~mrdamper.solvers.calibration.default_calibration`
                         by default
-    fluid_curve         B-H curve of the fluid regions: by default the fluid's own, else
-                        Carlson's MRF-132DG curve
+    fluid_curve         B-H curve of the fluid regions: by default the fluid's own (its
+                        ``magnetic_curve`` if it has one: the same table for fluids that
+                        differ only in viscosity or yield stress), else Carlson's MRF-132DG
     refinement          uniform refinements of the base mesh (0 .. 3)
     velocity_m_per_s    piston velocity of the force (4.29)-(4.31)
     check_convergence   also solve on one refinement more and report the relative change
@@ -99,7 +109,7 @@ def solve_axisymmetric(
     steel = FrohlichKennellySteel() if steel is None else steel
     fluid = default_calibration().fluid if fluid is None else fluid
     if fluid_curve is None:
-        fluid_curve = fluid if hasattr(fluid, "field_from_flux_density") else CarlsonFluid()
+        fluid_curve = _curve_of(fluid)
     materials = damper_materials(steel, fluid_curve, VACUUM)
     solved_at = current_a if current_a > 0.0 else LOW_FIELD_CURRENT_A
     coil = {"coil": geometry.coil_turns * solved_at / 2.0}  # the half of the window above the mid-plane
