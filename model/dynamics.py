@@ -8,7 +8,13 @@ simulates and returns the metrics of chapter 3 and the time histories as evidenc
 
 from __future__ import annotations
 
+from collections import defaultdict
+from collections.abc import Mapping, Sequence
+from typing import Any
+
 from mrdamper.solvers import linearize, metrics, quarter_car
+from mrdamper.solvers.car import QuarterCarParams
+from mrdamper.solvers.dampers import Damper
 from mrdamper.solvers.semi_active import bouc_wen_numbers
 from mrdamper.sysml.elements import ConstraintBlock, Outcome
 
@@ -57,19 +63,54 @@ def _series(response: quarter_car.Response) -> dict:
             "damper_force_N": response.damper_force, "sprung_accel_m_s2": response.sprung_accel}
 
 
-def _response(**scenario: float | str) -> Outcome:
-    response = _simulate(**scenario)  # type: ignore[arg-type]
+def _simulate_batch(calls: Sequence[Mapping[str, Any]]) -> list[quarter_car.Response]:
+    """:func:`_simulate` of each call; the calls on one road, duration and step whose dampers are
+    of one model run in one compiled kernel call (the same responses, bit for bit). Raises as the
+    first failing call would; the evaluator then evaluates the calls one by one."""
+    responses: list[quarter_car.Response | None] = [None] * len(calls)
+    groups: dict[tuple, list[tuple[int, QuarterCarParams, Damper]]] = defaultdict(list)
+    for i, call in enumerate(calls):
+        scenario = dict(call)
+        road, damper = scenario.pop("road"), make_damper(scenario.pop("damper"))
+        duration, dt = scenario.pop("duration"), scenario.pop("dt")
+        groups[(repr(sorted(road.items())), type(damper), duration, dt)].append((i, car_params(**scenario), damper))
+    for (_, _, duration, dt), members in groups.items():
+        road = make_road(calls[members[0][0]]["road"])
+        each = quarter_car.simulate_each([car for _, car, _ in members], [damper for *_, damper in members], road,
+                                         duration_s=duration, dt_s=dt)
+        for (i, _, _), response in zip(members, each, strict=True):
+            responses[i] = response
+    return responses  # type: ignore[return-value]
+
+
+def _response_outcome(response: quarter_car.Response) -> Outcome:
     return Outcome(values=_metrics(response), series=_series(response), measures=MEASURES)
 
 
-def _step_response(road: dict[str, float | str], **scenario: float | str) -> Outcome:
-    """The response to the road's step; overshoot and settling are measured against its own height."""
-    response = _simulate(road, **scenario)  # type: ignore[arg-type]
+def _step_outcome(road: Mapping[str, float | str], response: quarter_car.Response) -> Outcome:
+    """Overshoot and settling of a step response, measured against the road's own step height."""
     height = float(road["height"])
     values = _metrics(response)
     values["overshoot_pct"] = metrics.overshoot_pct(response.zs, response.road, step_height_m=height)
     values["settling_time"] = metrics.settling_time_s(response.t, response.zs, height)  # inf: never settles
     return Outcome(values=values, series=_series(response), measures=MEASURES)
+
+
+def _response(**scenario: float | str) -> Outcome:
+    return _response_outcome(_simulate(**scenario))  # type: ignore[arg-type]
+
+
+def _response_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome]:
+    return [_response_outcome(response) for response in _simulate_batch(calls)]
+
+
+def _step_response(road: dict[str, float | str], **scenario: float | str) -> Outcome:
+    """The response to the road's step; overshoot and settling are measured against its own height."""
+    return _step_outcome(road, _simulate(road, **scenario))  # type: ignore[arg-type]
+
+
+def _step_response_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome]:
+    return [_step_outcome(call["road"], response) for call, response in zip(calls, _simulate_batch(calls), strict=True)]
 
 
 def _improvement(baseline: float, candidate: float) -> dict[str, float]:
@@ -97,11 +138,11 @@ def _tire_contact(sprung_mass: float, unsprung_mass: float, tire_stiffness: floa
 def constraints() -> list[ConstraintBlock]:
     """The open-loop response cases, the improvements over a baseline, the analytical demand, the tire contact and the force agreement (thesis chapter 3, Tables 8.1-8.3)."""
     return [
-        constraint("QuarterCarResponse", _response, name="Open-loop quarter-car response",
+        constraint("QuarterCarResponse", _response, batch=_response_batch, name="Open-loop quarter-car response",
                    inputs={**SCENARIO, **CAR_INPUTS}, outputs=RESPONSE_OUTPUTS, defaults={**CAR_BINDINGS, "damper": MR_DAMPER},
                    requires=("dt < duration",),
                    equation="(2.1)-(2.8), (2.6) corrected; damper (2.10)-(2.16); metrics of chapter 3"),
-        constraint("QuarterCarStepResponse", _step_response, name="Open-loop step response",
+        constraint("QuarterCarStepResponse", _step_response, batch=_step_response_batch, name="Open-loop step response",
                    inputs={**SCENARIO, **CAR_INPUTS}, outputs={**RESPONSE_OUTPUTS, "settling_time": "s"},
                    defaults={**CAR_BINDINGS, "road": "Road.Step", "damper": MR_DAMPER}, requires=("dt < duration",),
                    equation="(2.1)-(2.8) on the step road; overshoot and 2 % settling time against its height"),

@@ -131,6 +131,9 @@ def run_kernel(
     each, all of one model; ``controller`` a key of ``integrators.CONTROLLER_CODES``) and
     return the recorded channels (n_var, n_chans, n_rec)."""
     n_steps = roads.rr.shape[2]
+    if not len(damper_list) == cars.shape[0] == cps.shape[0] == roads.road_index.size:  # the kernel indexes them all
+        raise ParameterError(f"variant counts differ: {len(damper_list)} dampers, {cars.shape[0]} cars, "
+                             f"{cps.shape[0]} controllers, {roads.road_index.size} roads", element="batch")
     x0 = np.stack([initial_state(d) for d in damper_list])
     dps = np.stack([d.vector() for d in damper_list])
     out = np.empty((len(damper_list), len(chans), n_steps // record_every + 1))

@@ -227,18 +227,47 @@ def _compiled_run(
     controller: Controller | None,
 ) -> Response:
     """The whole run in the compiled kernel; a compiled controller receives its channels."""
-    name, cp = law
-    sampled = sample_road(road, n, dt)
-    roads = SampledRoads.of([road], n, dt, reference=needs_reference(name), sampled=sampled)
-    out = run_kernel(car.vector()[None, :], [damper], cp[None, :], name, roads, dt, 1, range(len(_k.CHANNELS)))[0]
-    ch = dict(zip(_k.CHANNELS, out, strict=True))
-    t = np.arange(n + 1) * dt
-    response = _build_response(t, out[: _k.STATE_SIZE].T, car, damper, road, ch["actuator_force"].copy(),
-                               ch["damper_command"].copy(), sampled, ch["sprung_accel"], ch["damper_force"])
+    (response, ch), = _kernel_responses([car], [damper], road, n, dt, law[0], law[1][None, :])
     if controller is not None:
         controller.reset()
-        controller.receive(t, {c: ch[c].copy() for c in COMMAND_CHANNELS})  # type: ignore[attr-defined]
+        controller.receive(response.t, {c: ch[c].copy() for c in COMMAND_CHANNELS})  # type: ignore[attr-defined]
     return response
+
+
+def _kernel_responses(
+    cars: Sequence[QuarterCarParams], dampers: Sequence[_Damper], road: Road, n: int, dt: float, name: str,
+    cps: np.ndarray,
+) -> list[tuple[Response, dict[str, np.ndarray]]]:
+    """Every variant (a car, a damper of one model, a row of ``cps``) on one road in one kernel
+    call, every channel recorded: each variant's Response and its channels by name."""
+    sampled = sample_road(road, n, dt)
+    roads = SampledRoads.of([road] * len(cars), n, dt, reference=needs_reference(name), sampled=sampled)
+    out = run_kernel(np.stack([c.vector() for c in cars]), dampers, cps, name, roads, dt, 1, range(len(_k.CHANNELS)))
+    t = np.arange(n + 1) * dt
+    responses = []
+    for car, damper, rows in zip(cars, dampers, out, strict=True):
+        ch = dict(zip(_k.CHANNELS, rows, strict=True))
+        responses.append((_build_response(t, rows[: _k.STATE_SIZE].T, car, damper, road, ch["actuator_force"].copy(),
+                                          ch["damper_command"].copy(), sampled, ch["sprung_accel"],
+                                          ch["damper_force"]), ch))
+    return responses
+
+
+def simulate_each(
+    cars: Sequence[QuarterCarParams], dampers: Sequence[Damper], road: Road, *, duration_s: float,
+    dt_s: float | None = None,
+) -> list[Response]:
+    """:func:`simulate` (open loop, "rk4") of each car with its damper on one road, in one call of
+    the compiled kernel and with the road sampled once: the same Responses, bit for bit.
+    The dampers must be of one model; ``dt_s`` defaults to its ``recommended_dt_s``."""
+    car_list, damper_list = variants(cars=_broadcast("cars", list(cars), QuarterCarParams),
+                                     dampers=_broadcast("dampers", list(dampers), _Damper))
+    if not car_list:
+        return []
+    first = same_model(damper_list)
+    n, dt = _time_grid(duration_s, first.recommended_dt_s if dt_s is None else dt_s)
+    cps = np.stack([open_loop_vector(d) for d in damper_list])
+    return [response for response, _ in _kernel_responses(car_list, damper_list, road, n, dt, "none", cps)]
 
 
 def _closed_loop_rk4(

@@ -10,7 +10,7 @@ import pytest
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import dampers, metrics, roads
-from mrdamper.solvers.quarter_car import QuarterCarParams, simulate, simulate_batch
+from mrdamper.solvers.quarter_car import QuarterCarParams, simulate, simulate_batch, simulate_each
 
 CAR = QuarterCarParams()
 
@@ -156,3 +156,19 @@ def test_bad_simulation_input_raises_an_error_naming_the_parameter(call, field: 
     with pytest.raises(ParameterError) as caught:
         call()
     assert caught.value.element == field
+
+
+def test_simulate_each_gives_every_variant_the_response_simulate_gives_bit_for_bit():
+    road = roads.StepRoad(height_m=0.05)
+    cars = [QuarterCarParams(), QuarterCarParams(sprung_mass_kg=2700.0), QuarterCarParams()]
+    models = [dampers.BoucWenDamper(), dampers.BoucWenDamper(), dampers.BoucWenDamper(c0a_ns_per_m=4000.0)]
+    each = simulate_each(cars, models, road, duration_s=2.0)
+    assert len(each) == 3 and simulate_each([], [], road, duration_s=2.0) == []
+    for car, damper, response in zip(cars, models, each, strict=True):
+        alone = simulate(car, damper, road, duration_s=2.0)
+        for name in ("t", "zs", "zu", "vs", "vu", "sprung_accel", "damper_force", "road", "tire_deflection"):
+            np.testing.assert_array_equal(getattr(response, name), getattr(alone, name), err_msg=name)
+    assert each[1].zs.max() != each[0].zs.max() != each[2].zs.max()
+    with pytest.raises(ParameterError) as err:
+        simulate_each(cars[:2], [dampers.BoucWenDamper(), dampers.PassiveDamper()], road, duration_s=2.0)
+    assert err.value.element == "dampers"
