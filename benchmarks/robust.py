@@ -139,8 +139,9 @@ def throughput(workers: int, count: int, repeat: int = 1) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--per-sample", type=int, default=8, help="samples (one batch: the default plan's 8) in the per-sample cost")
-    parser.add_argument("--per-worker", type=int, default=16, help="samples per worker in the timed runs")
+    parser.add_argument("--per-sample", type=int, default=8,
+                        help="samples (one batch: the default plan's 8) in the per-sample cost")
+    parser.add_argument("--per-worker", type=int, default=32, help="samples per worker in the timed runs")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per cluster (the best is kept)")
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()

@@ -10,7 +10,12 @@ import pytest
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import dampers, metrics, roads
-from mrdamper.solvers.quarter_car import QuarterCarParams, simulate, simulate_batch, simulate_each
+from mrdamper.solvers.quarter_car import (
+    QuarterCarParams,
+    simulate,
+    simulate_batch,
+    simulate_each,
+)
 
 CAR = QuarterCarParams()
 

@@ -60,7 +60,9 @@ def _curve_of(fluid: FluidModel) -> MagneticMaterial:
     curve = getattr(fluid, "magnetic_curve", None)
     if curve is not None:
         return curve
-    return fluid if hasattr(fluid, "field_from_flux_density") else CarlsonFluid().magnetic_curve  # type: ignore[return-value]
+    if hasattr(fluid, "field_from_flux_density"):
+        return fluid  # type: ignore[return-value]
+    return CarlsonFluid().magnetic_curve
 
 
 def solve_axisymmetric(
