@@ -9,9 +9,9 @@ curves, same calibrated fluid), and returns both and their deviation; analyses/m
 runs it at 0.5, 1 and 2 A for the variant's geometry and ``WorstDeviation`` keeps the largest
 gap deviation for REQ-CMP-020. The cases solve the base mesh only (no refinement check: the
 change on refinement is below 0.03 % for both designs, benchmarks/design.py). Over a batch of
-designs (the robustness study) the field solutions start from the batch's first (its field and
-its factorised Jacobian): the tolerance (1e-8 relative residual) is the same, so the results
-agree with cold solves to that tolerance.
+designs (the robustness study) the field solutions start from the batch's first converged one
+on the same mesh topology (its field and its factorised Jacobian): the tolerance (1e-8 relative
+residual) is the same, so the results agree with cold solves to that tolerance.
 """
 
 from __future__ import annotations

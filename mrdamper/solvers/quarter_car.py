@@ -259,11 +259,14 @@ def simulate_each(
 ) -> list[Response]:
     """:func:`simulate` (open loop, "rk4") of each car with its damper on one road, in one call of
     the compiled kernel and with the road sampled once: the same Responses, bit for bit.
-    The dampers must be of one model; ``dt_s`` defaults to its ``recommended_dt_s``."""
-    car_list, damper_list = variants(cars=_broadcast("cars", list(cars), QuarterCarParams),
-                                     dampers=_broadcast("dampers", list(dampers), _Damper))
-    if not car_list:
-        return []
+    ``cars`` and ``dampers`` have one length (or one of them a single entry, used for every
+    variant); the dampers must be of one model; ``dt_s`` defaults to its ``recommended_dt_s``."""
+    cars, dampers = list(cars), list(dampers)
+    if not cars or not dampers:
+        raise ParameterError(f"needs a car and a damper for each run, got {len(cars)} and {len(dampers)}",
+                             element="cars" if not cars else "dampers")
+    car_list, damper_list = variants(cars=_broadcast("cars", cars, QuarterCarParams),
+                                     dampers=_broadcast("dampers", dampers, _Damper))
     first = same_model(damper_list)
     n, dt = _time_grid(duration_s, first.recommended_dt_s if dt_s is None else dt_s)
     cps = np.stack([open_loop_vector(d) for d in damper_list])

@@ -133,7 +133,8 @@ class Evaluator:
         """Evaluate every node once for each set of overrides in ``samples``, node by node: the
         samples a node has to compute go to its block's ``batch_function`` in one call when it has
         one (to ``function`` one by one otherwise), and samples whose inputs agree are computed once.
-        Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance."""
+        Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance;
+        what a batch function computed is not cached (it may depend on the batch's other samples)."""
         stores = [self._defaults(model, overrides) for overrides in samples]
         nodes: list[dict[str, NodeResult]] = [{} for _ in stores]
         order = model.usage_order()
@@ -213,10 +214,12 @@ class Evaluator:
         """The node's result in each store: cached, failed on its inputs, or computed."""
         usage = model.element(node_id)
         if not isinstance(usage, ConstraintUsage) or usage.type not in model:
-            return [NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")] * len(stores)
+            return [NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")
+                    for _ in stores]
         block = model.element(usage.type)
         if not isinstance(block, ConstraintBlock):
-            return [NodeResult(node_id, NodeStatus.ERROR, message=f"{usage.type} is not a constraint block")] * len(stores)
+            return [NodeResult(node_id, NodeStatus.ERROR, message=f"{usage.type} is not a constraint block")
+                    for _ in stores]
         results: list[NodeResult | None] = []
         pending: dict[str, list[tuple[int, list[InputRecord], float]]] = {}  # key -> (sample, inputs, seconds)
         for k, values in enumerate(stores):
@@ -225,9 +228,11 @@ class Evaluator:
             results.append(result)
             if result is None:
                 pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
-        for key, raw, seconds in self._compute(block, [(key, group[0][1]) for key, group in pending.items()]):
+        for key, raw, seconds, batched in self._compute(block, [(key, group[0][1]) for key, group in pending.items()]):
             for k, inputs, prepared in pending[key]:
-                results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared)
+                # a batch function's result may depend on the batch (a solver started from its first
+                # sample), so a shared cache never serves it to another evaluation
+                results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared, cache=not batched)
         return results  # type: ignore[return-value]
 
     def _prepare(self, model: SystemModel, usage: ConstraintUsage, block: ConstraintBlock,
@@ -250,17 +255,18 @@ class Evaluator:
                           time.perf_counter() - started, cached=True, measures=dict(measures)), inputs, key
 
     @staticmethod
-    def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]]) -> list[tuple[str, Any, float]]:
+    def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]]
+                 ) -> list[tuple[str, Any, float, bool]]:
         """Run the block on each (key, inputs): (key, what the function returned or raised, seconds
-        spent apart from the preparation). A batch that fails as a whole runs sample by sample,
-        so that an error is charged to the sample that causes it."""
+        spent apart from the preparation, whether the batch function gave it). A batch that fails
+        as a whole runs sample by sample, so that an error is charged to the sample that causes it."""
         calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
         if block.batch_function is not None and len(work) > 1:
             started = time.perf_counter()
             raws = _batch_call(block, calls)
             if raws is not None:
                 share = (time.perf_counter() - started) / len(calls)
-                return [(key, raw, share) for (key, _), raw in zip(work, raws, strict=True)]
+                return [(key, raw, share, True) for (key, _), raw in zip(work, raws, strict=True)]
         done = []
         for (key, _), call in zip(work, calls, strict=True):
             started = time.perf_counter()
@@ -268,13 +274,13 @@ class Evaluator:
                 raw = block.function(**call)
             except Exception as err:  # noqa: BLE001 - any solver failure becomes an ERROR verdict
                 raw = err
-            done.append((key, raw, time.perf_counter() - started))
+            done.append((key, raw, time.perf_counter() - started, False))
         return done
 
     def _finish(self, node_id: str, block: ConstraintBlock, key: str, inputs: list[InputRecord], raw: Any,
-                seconds: float) -> NodeResult:
-        """The computed result of a node from what its function returned (kept in the cache) or
-        raised (an ERROR, never cached)."""
+                seconds: float, *, cache: bool = True) -> NodeResult:
+        """The computed result of a node from what its function returned (kept in the cache when
+        ``cache``) or raised (an ERROR, never cached)."""
         try:
             if isinstance(raw, Exception):
                 raise raw
@@ -284,7 +290,8 @@ class Evaluator:
                               message=f"{type(err).__name__}: {err}", computed=True)
         if not self._keep_series:
             series, measures = {}, {}
-        self._cache.put(key, (outputs, series, measures))
+        if cache:
+            self._cache.put(key, (outputs, series, measures))
         return NodeResult(node_id, NodeStatus.OK, inputs, outputs, series, seconds, measures=measures,
                           computed=True)
 

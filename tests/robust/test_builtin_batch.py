@@ -69,7 +69,8 @@ def test_a_batch_gives_every_sample_the_verdicts_of_its_own_evaluation(task: Bat
         np.testing.assert_array_equal(together.statuses[i], alone.statuses[0])
         np.testing.assert_allclose(together.values[i], alone.values[0], rtol=REL, atol=1e-12, equal_nan=True)
         np.testing.assert_allclose(together.margins[i], alone.margins[0], rtol=REL, atol=1e-9, equal_nan=True)
-    assert len({tuple(row) for row in together.values.round(12).tolist()}) == SAMPLES  # each its own inputs
+    defined = together.values[:, ~np.isnan(together.values).any(axis=0)]  # NaN != NaN would make rows differ
+    assert len({tuple(row) for row in defined.round(12).tolist()}) == SAMPLES  # each sample its own values
 
 
 @pytest.mark.slow

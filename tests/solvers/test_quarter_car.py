@@ -168,7 +168,7 @@ def test_simulate_each_gives_every_variant_the_response_simulate_gives_bit_for_b
     cars = [QuarterCarParams(), QuarterCarParams(sprung_mass_kg=2700.0), QuarterCarParams()]
     models = [dampers.BoucWenDamper(), dampers.BoucWenDamper(), dampers.BoucWenDamper(c0a_ns_per_m=4000.0)]
     each = simulate_each(cars, models, road, duration_s=2.0)
-    assert len(each) == 3 and simulate_each([], [], road, duration_s=2.0) == []
+    assert len(each) == 3
     for car, damper, response in zip(cars, models, each, strict=True):
         alone = simulate(car, damper, road, duration_s=2.0)
         for name in ("t", "zs", "zu", "vs", "vu", "sprung_accel", "damper_force", "road", "tire_deflection"):
@@ -177,3 +177,7 @@ def test_simulate_each_gives_every_variant_the_response_simulate_gives_bit_for_b
     with pytest.raises(ParameterError) as err:
         simulate_each(cars[:2], [dampers.BoucWenDamper(), dampers.PassiveDamper()], road, duration_s=2.0)
     assert err.value.element == "dampers"
+    for no_cars, no_dampers in (([], models), (cars, [])):
+        with pytest.raises(ParameterError) as err:
+            simulate_each(no_cars, no_dampers, road, duration_s=2.0)
+        assert err.value.element == ("cars" if not no_cars else "dampers")

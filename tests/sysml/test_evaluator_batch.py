@@ -83,14 +83,19 @@ def test_a_batch_gives_what_one_evaluation_per_sample_gives(fail: bool):
     assert batch.calls == [[1.0, 3.0, -1.0]]  # one call for the node, equal inputs once, the NaN kept out
 
 
-def test_a_failed_sample_is_not_cached_and_a_computed_one_is():
+def test_what_a_batch_function_computed_is_not_cached_and_what_ran_one_by_one_is():
+    """A batch function's result may depend on the batch (a solver started from its first sample):
+    no later evaluation is served it from a shared cache."""
     batch = Batch()
     evaluator = Evaluator()
     evaluator.evaluate_batch(_model(batch), SAMPLES[:3])
     again = evaluator.evaluate_batch(_model(batch), SAMPLES[:3])
-    assert [e.nodes["U"].cached for e in again] == [True, True, False]
-    assert batch.calls == [[1.0, 3.0, -1.0]]  # the error alone is retried, by the plain function
+    assert [e.nodes["U"].cached for e in again] == [False, False, False]
+    assert [e.nodes["V"].cached for e in again] == [True, True, False]  # no batch function; the error not cached
+    assert batch.calls == [[1.0, 3.0, -1.0]] * 2
     assert again[2].nodes["U"].status is NodeStatus.ERROR
+    alone = evaluator.evaluate(_model(batch), SAMPLES[1])
+    assert not alone.nodes["U"].cached and evaluator.evaluate(_model(batch), SAMPLES[1]).nodes["U"].cached
 
 
 def test_a_batch_function_of_the_wrong_length_is_not_trusted():

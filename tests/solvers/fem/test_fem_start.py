@@ -1,4 +1,5 @@
-"""Newton started from a neighbouring design's field: the same solution in fewer steps."""
+"""A solve started from a neighbouring design's field and factorised Jacobian: the same solution
+with chord steps while they contract, Newton after."""
 
 from __future__ import annotations
 
@@ -53,11 +54,17 @@ def test_a_start_on_another_mesh_topology_is_not_used(nominal):
 
 
 def test_a_start_whose_jacobian_stops_contracting_hands_over_to_newton(nominal):
-    """A design 30 % off in the gap: the nominal's Jacobian is too far for every step."""
+    """The nominal's 2 A field and Jacobian as the start at 1.8 A (the same mesh): its chord steps
+    contract at first, then cut the residual by less than CHORD_CONTRACTION, and Newton goes on."""
     g = optimization.optimized_geometry()
-    far = dataclasses.replace(g, gap_m=1.3 * g.gap_m)
-    cold, warm = _solve(far), _solve(far, start=nominal)
-    print(f"30 % gap: cold {cold.newton_iterations} steps, from the nominal {warm.newton_iterations} steps, "
-          f"{warm.solution.factorisations} factorisations")
-    assert 0 < warm.solution.factorisations and warm.relative_residual <= 1e-8
-    assert warm.gap_flux_density_t == pytest.approx(cold.gap_flux_density_t, rel=1e-8)
+    cold = solve_axisymmetric(g, 1.8, check_convergence=False)
+    warm = solve_axisymmetric(g, 1.8, check_convergence=False, start=nominal)
+    assert same_topology(warm.solution.region_mesh, nominal.solution.region_mesh)
+    chord_steps = warm.newton_iterations - warm.solution.factorisations
+    print(f"1.8 A from 2 A: {chord_steps} chord steps, then {warm.solution.factorisations} Newton steps; "
+          f"cold {cold.newton_iterations}")
+    assert chord_steps > 0 and warm.solution.factorisations > 0
+    assert warm.solution.factor is not nominal.solution.factor  # the last step's own factorisation
+    assert warm.relative_residual <= 1e-8
+    for name in ("gap_flux_density_t", "force_on_n", "steel_max_t"):
+        assert getattr(warm, name) == pytest.approx(getattr(cold, name), rel=1e-8), name
