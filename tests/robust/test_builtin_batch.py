@@ -30,29 +30,22 @@ SAMPLES = 4
 #: residual); the deviations in percent downstream of them are differences of near numbers
 REL = 1e-6
 
-_TASK = f"""
-import numpy as np
-from mrdamper.robust.batch import BatchTask, nominal, nominal_overrides
-from mrdamper.robust.document import load_study, study_path
-from mrdamper.robust.study import draw_inputs
-base = nominal(None, None)
-study = load_study(study_path(base.project.root), base.project.model).with_plan(samples={SAMPLES})
-_, _, inputs = draw_inputs(study, nominal_overrides(base, study.paths))
-TASK = BatchTask(None, None, study.paths, study.held, inputs, 0)
-"""
-
-
 def _digest(result: BatchResult) -> str:
     arrays = (result.statuses, result.values, result.margins)
     return hashlib.sha256(b"".join(np.ascontiguousarray(a).tobytes() for a in arrays)).hexdigest()
 
 
-@pytest.fixture(scope="module")
-def task() -> BatchTask:
+def _first_batch() -> BatchTask:
+    """The default study's first SAMPLES samples as one batch."""
     base = nominal(None, None)
     study = load_study(study_path(base.project.root), base.project.model).with_plan(samples=SAMPLES)
     _, _, inputs = draw_inputs(study, nominal_overrides(base, study.paths))
     return BatchTask(None, None, study.paths, study.held, inputs, 0)
+
+
+@pytest.fixture(scope="module")
+def task() -> BatchTask:
+    return _first_batch()
 
 
 @pytest.fixture(scope="module")
@@ -75,8 +68,9 @@ def test_a_batch_gives_every_sample_the_verdicts_of_its_own_evaluation(task: Bat
 
 @pytest.mark.slow
 def test_a_fresh_process_gives_the_batch_the_same_bits(together: BatchResult):
-    code = _TASK + "from mrdamper.robust.batch import evaluate_batch\nr = evaluate_batch(TASK)\n" + (
-        "import hashlib\nprint(hashlib.sha256(b''.join(np.ascontiguousarray(a).tobytes() "
-        "for a in (r.statuses, r.values, r.margins))).hexdigest())")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, timeout=600)
+    done = subprocess.run([sys.executable, __file__], capture_output=True, text=True, check=True, timeout=600)
     assert done.stdout.strip() == _digest(together)
+
+
+if __name__ == "__main__":  # the fresh process of the test above
+    print(_digest(evaluate_batch(_first_batch())))
