@@ -16,6 +16,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from scipy import optimize
+
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic
 from mrdamper.solvers._checks import in_range, positive
@@ -149,23 +151,25 @@ def current_for_force(
 ) -> float:
     """The smallest coil current (A) at which the total force (4.31) at ``velocity_m_per_s``
     reaches ``force_n`` (N); 0 when the off-state force already does, +inf when not even
-    ``max_current_a`` does. Bisection on the force-current curve, which rises with the current.
+    ``max_current_a`` does. The force rises with the current; Brent's method finds where it
+    crosses ``force_n`` to within a quarter of ``tolerance_a``, and the current returned is that
+    root plus half the tolerance: at least the crossing and less than ``tolerance_a`` above it,
+    the bracket bisection would leave, in about a third of its force evaluations.
     """
     positive("force_n", force_n)
     in_range("max_current_a", max_current_a, 0.0, CURRENT_CHECK_LIMIT_A, "A")
+    positive("tolerance_a", tolerance_a)
 
-    def total(current_a: float) -> float:
-        return damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model).total_n
+    def shortfall(current_a: float) -> float:
+        force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model)
+        return force.total_n - force_n
 
-    if total(0.0) >= force_n:
+    if shortfall(0.0) >= 0.0:
         return 0.0
-    if total(max_current_a) < force_n:
+    if shortfall(max_current_a) < 0.0:
         return math.inf
-    low, high = 0.0, max_current_a
-    while high - low > tolerance_a:
-        middle = 0.5 * (low + high)
-        low, high = (low, middle) if total(middle) >= force_n else (middle, high)
-    return high
+    root = optimize.brentq(shortfall, 0.0, max_current_a, xtol=0.25 * tolerance_a)
+    return min(float(root) + 0.5 * tolerance_a, max_current_a)
 
 
 def force_current_curve(

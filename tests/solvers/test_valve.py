@@ -90,3 +90,23 @@ def test_valve_equations_have_consistent_units():
     assert c.to("dimensionless").check("")  # (4.30) with g^2
     assert 2.07 < c.to("").magnitude < 3.07
     assert valve.field_force(c, tau, L, ap, g, v.magnitude).check("[force]")  # (4.30)
+
+
+def _total(current: float) -> float:
+    return valve.damper_force(GEO, current, 0.5, fluid=FLUID, magnetic_model="nonlinear").total_n
+
+
+@pytest.mark.parametrize("current", [0.05, 0.7, 1.9])
+def test_current_for_force_is_at_most_one_tolerance_above_the_crossing(current):
+    # the force of a known current asked back: the answer reaches it, and one tolerance less does not
+    tolerance = 1e-6
+    found = valve.current_for_force(GEO, _total(current), 0.5, fluid=FLUID, tolerance_a=tolerance)
+    assert current <= found < current + tolerance
+    assert _total(found) >= _total(current) > _total(found - tolerance)
+
+
+def test_current_for_force_is_zero_or_infinite_outside_the_current_range():
+    assert valve.current_for_force(GEO, 0.5 * _total(0.0), 0.5, fluid=FLUID) == 0.0
+    assert valve.current_for_force(GEO, 2.0 * _total(2.0), 0.5, fluid=FLUID, max_current_a=2.0) == math.inf
+    with pytest.raises(valve.ParameterError, match="tolerance_a"):
+        valve.current_for_force(GEO, _total(1.0), 0.5, fluid=FLUID, tolerance_a=0.0)
