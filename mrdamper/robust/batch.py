@@ -177,7 +177,7 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
     evaluations = evaluator.evaluate_batch(ready.model, samples)
     for row, evaluation in enumerate(evaluations):
-        for col, verdict in enumerate(judge(ready.model, evaluation)):
+        for col, verdict in enumerate(judge(ready.model, evaluation, chains=False)):
             statuses[row, col] = _CODE[verdict.status]
             if verdict.value is not None:
                 values[row, col] = verdict.value

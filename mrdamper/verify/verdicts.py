@@ -84,7 +84,7 @@ def _fmt(value: float | str | Mapping[str, float | str]) -> str:
     return value if isinstance(value, str) else f"{value:.6g}"
 
 
-def _judge_leaf(model: SystemModel, evaluation: Evaluation, req: Requirement, verdict: Verdict) -> None:
+def _judge_leaf(model: SystemModel, evaluation: Evaluation, req: Requirement, verdict: Verdict, chain: bool) -> None:
     criterion = req.criterion
     if criterion is None:
         verdict.message = "no measurable criterion"
@@ -93,7 +93,8 @@ def _judge_leaf(model: SystemModel, evaluation: Evaluation, req: Requirement, ve
     verdict.threshold = list(criterion.threshold) if isinstance(criterion.threshold, tuple) else criterion.threshold
     verdict.unit = criterion.unit
     verdict.criterion = criterion.describe()
-    verdict.chain = _chain(model, evaluation, criterion.value)
+    if chain:
+        verdict.chain = _chain(model, evaluation, criterion.value)
     record = evaluation.value(criterion.value)
     if record is None or record.status is NodeStatus.UNAVAILABLE:
         verdict.status = Status.NOT_VERIFIED
@@ -125,9 +126,11 @@ def _judge_leaf(model: SystemModel, evaluation: Evaluation, req: Requirement, ve
         verdict.message = "no verification case is linked"
 
 
-def judge(model: SystemModel, evaluation: Evaluation, where: dict[str, tuple[str, int | None]] | None = None
-          ) -> list[Verdict]:
-    """Verdicts of every requirement, children before parents, sorted by id."""
+def judge(model: SystemModel, evaluation: Evaluation, where: dict[str, tuple[str, int | None]] | None = None,
+          *, chains: bool = True) -> list[Verdict]:
+    """Verdicts of every requirement, children before parents, sorted by id; without
+    ``chains`` the verdicts leave out the evidence chain of the nodes behind each value (the
+    text a report shows, which a study of many samples does not keep)."""
     where = where or {}
     requirements = {r.id: r for r in model.elements(Requirement)}
     derivation = nx.DiGraph()
@@ -143,7 +146,7 @@ def judge(model: SystemModel, evaluation: Evaluation, where: dict[str, tuple[str
             satisfied_by=model.satisfied_by(rid), verified_by=model.verified_by(rid),
             source=req.source or (f"{file}:{line}" if file else ""), rationale=req.rationale,
         )
-        _judge_leaf(model, evaluation, req, verdict)
+        _judge_leaf(model, evaluation, req, verdict, chains)
         if verdict.children:
             if req.criterion is None:
                 verdict.message = ""

@@ -102,3 +102,13 @@ def test_a_missing_input_value_leaves_the_requirement_not_verified(springmass: P
 def test_a_variant_changes_the_verdicts(springmass: Path):
     status = {v.id: v.status for v in verify(springmass, "soft").verdicts}
     assert status["REQ-T-001"] is Status.FAIL
+
+
+def test_verdicts_without_chains_differ_only_in_the_chain(springmass: Path):
+    run = verify(springmass, overrides={"Oscillator.mass": 300.0})
+    full = judge(run.project.model, run.evaluation)
+    brief = judge(run.project.model, run.evaluation, chains=False)
+    assert any(v.chain for v in full) and not any(v.chain for v in brief)
+    for verdict in full:
+        verdict.chain = []
+    assert full == brief
