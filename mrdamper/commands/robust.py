@@ -64,6 +64,10 @@ def _run(args: argparse.Namespace) -> int:
     plan = data["plan"]
     print(f"{plan['evaluations']} samples ({plan['method']}, seed {plan['seed']}) of {len(data['requirements'])} "
           f"requirements on {result.where} in {result.seconds:.1f} s; reports in {args.out}")
+    for fallback in data["batch_fallbacks"]:
+        print(f"warning: the batch function of {fallback['node']} failed (first in the batch of sample "
+              f"{fallback['sample']}: {fallback['reason']}); the samples of such batches ran one by one",
+              file=sys.stderr)
     for row in failed:
         print(f"target: {row['id']} P(PASS) {row['p_pass']:.4f}, 95 % lower bound {row['interval'][0]:.4f} "
               f"< {row['target']:g} ({row['target_status']})")

@@ -173,6 +173,17 @@ def _details(r: dict[str, Any]) -> str:
     return "".join(parts)
 
 
+def _fallbacks(data: dict[str, Any]) -> list[str]:
+    """A note for each node whose batch function failed (its samples ran one by one)."""
+    if not data["batch_fallbacks"]:
+        return []
+    items = "".join(f"<li>{escape(f['node'])}: first in the batch of sample {f['sample']}: {escape(f['reason'])}</li>"
+                    for f in data["batch_fallbacks"])
+    note = ("<p>These nodes' batch functions failed as a whole; their samples ran one by one (the same "
+            "verdicts, without the batching's saving):</p>")
+    return ["<h2>Batch functions that failed</h2>", note, f"<ul>{items}</ul>"]
+
+
 def render_html(data: dict[str, Any]) -> str:
     """The robustness page: plan, P(PASS) table, inputs, and per requirement its histogram and indices."""
     plan, s = data["plan"], data["summary"]
@@ -186,11 +197,10 @@ def render_html(data: dict[str, Any]) -> str:
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target).</p>",
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
-        "<th>target</th>"
-        "<th>target</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th><th>margin p05</th>"
+        "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th><th>margin p05</th>"
         "<th>unit</th><th>errors</th><th>driver</th></tr>",
         *(_requirement_row(r) for r in data["requirements"]), "</table>",
-        *_inputs_table(data),
+        *_inputs_table(data), *_fallbacks(data),
         "<h2>Requirements</h2>", *(_details(r) for r in data["requirements"]),
     ]
     title = f"Robustness: {data['project']} ({data['variant']})"

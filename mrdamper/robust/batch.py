@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import functools
 from collections.abc import Iterable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -117,13 +117,16 @@ class BatchTask:
 class BatchResult:
     """Per sample and requirement (columns in id order): status code, value and margin in the
     criterion's unit (NaN when there is none); the first message of each requirement that did not
-    pass or fail (an ERROR or NOT-VERIFIED), with its sample index."""
+    pass or fail (an ERROR or NOT-VERIFIED), with its sample index; and per node whose batch
+    function failed as a whole (its samples then ran one by one), the first sample it failed on
+    and why (``NodeResult.batch_fallback``)."""
 
     start: int
     statuses: np.ndarray  # int8 (n, r)
     values: np.ndarray  # float (n, r)
     margins: np.ndarray  # float (n, r)
     messages: dict[str, tuple[int, str]]
+    fallbacks: dict[str, tuple[int, str]] = field(default_factory=dict)
 
 
 @functools.lru_cache(maxsize=4)
@@ -176,7 +179,11 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     samples = [{p: float(v) for p, v in zip(task.paths, row, strict=True)} for row in task.values]
     evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
     evaluations = evaluator.evaluate_batch(ready.model, samples)
+    fallbacks: dict[str, tuple[int, str]] = {}
     for row, evaluation in enumerate(evaluations):
+        for node, result in evaluation.nodes.items():
+            if result.batch_fallback and node not in fallbacks:
+                fallbacks[node] = (task.start + row, result.batch_fallback)
         for col, verdict in enumerate(judge(ready.model, evaluation, chains=False)):
             statuses[row, col] = _CODE[verdict.status]
             if verdict.value is not None:
@@ -185,7 +192,7 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
                 margins[row, col] = verdict.margin
             if verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and verdict.id not in messages:
                 messages[verdict.id] = (task.start + row, verdict.message)
-    return BatchResult(task.start, statuses, values, margins, messages)
+    return BatchResult(task.start, statuses, values, margins, messages, fallbacks)
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache", "evaluate_batch",

@@ -10,7 +10,7 @@ by sample index. :mod:`mrdamper.robust.summary` turns the arrays into the report
 from __future__ import annotations
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -36,7 +36,9 @@ class StudyResult:
     ``inputs`` (n, d) in each value's model unit, columns in the study's input order;
     ``statuses`` (n, r) codes of :data:`mrdamper.robust.batch.STATUS_CODES`, ``values`` and
     ``margins`` (n, r) in each criterion's unit (NaN when there is none), columns in
-    requirement id order; ``messages`` the first ERROR/NOT-VERIFIED message of a requirement.
+    requirement id order; ``messages`` the first ERROR/NOT-VERIFIED message of a requirement;
+    ``fallbacks`` per node whose batch function failed as a whole, the first sample and why (its
+    samples ran one by one: the same verdicts, at the cost of the batching).
     """
 
     study: Study
@@ -51,6 +53,7 @@ class StudyResult:
     messages: dict[str, tuple[int, str]]
     where: str
     seconds: float
+    fallbacks: dict[str, tuple[int, str]] = field(default_factory=dict)
 
     @property
     def requirement_ids(self) -> list[str]:
@@ -74,19 +77,26 @@ def batches(root: str | None, variant: str | None, study: Study, inputs: np.ndar
             for start in range(0, inputs.shape[0], size)]
 
 
+def _first(found: list[dict[str, tuple[int, str]]]) -> dict[str, tuple[int, str]]:
+    """Per key, the (sample, text) of the smallest sample index."""
+    first: dict[str, tuple[int, str]] = {}
+    for entries in found:
+        for key, (index, text) in entries.items():
+            if key not in first or index < first[key][0]:
+                first[key] = (index, text)
+    return first
+
+
 def join(results: list[BatchResult], samples: int, requirements: int
          ) -> tuple[np.ndarray, np.ndarray, np.ndarray, dict[str, tuple[int, str]]]:
-    """The batches' arrays in sample order; ClusterError unless every sample is there once."""
+    """The batches' arrays in sample order and the first message of each requirement;
+    ClusterError unless every sample is there once."""
     starts = [r.start for r in results]
     sizes = [r.statuses.shape[0] for r in results]
     expected = list(np.cumsum([0, *sizes[:-1]]))
     if starts != expected or sum(sizes) != samples or any(r.statuses.shape[1] != requirements for r in results):
         raise ClusterError(f"the batches do not cover the {samples} samples exactly once")
-    messages: dict[str, tuple[int, str]] = {}
-    for r in results:
-        for rid, (index, text) in r.messages.items():
-            if rid not in messages or index < messages[rid][0]:
-                messages[rid] = (index, text)
+    messages = _first([r.messages for r in results])
     return (np.concatenate([r.statuses for r in results]), np.concatenate([r.values for r in results]),
             np.concatenate([r.margins for r in results]), messages)
 
@@ -110,7 +120,8 @@ def run_study(root: Path | None = None, variant: str | None = None, *, study_fil
     results = run_batches(tasks, scheduler=scheduler, workers=workers, progress=progress)
     statuses, values, margins, messages = join(results, inputs.shape[0], len(base.requirement_ids))
     return StudyResult(study, base, marginals, centre, design, inputs, statuses, values, margins, messages,
-                       describe(scheduler, workers), time.perf_counter() - started)
+                       describe(scheduler, workers), time.perf_counter() - started,
+                       _first([r.fallbacks for r in results]))
 
 
 __all__ = ["StudyResult", "batches", "draw_inputs", "join", "run_study"]

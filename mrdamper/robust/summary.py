@@ -7,7 +7,9 @@ margin (criterion units), the probability target and whether it is met (the Wils
 reaches it), and the input that drives the requirement most. The statistics use the independent
 samples (every sample, or the A and B rows of a Sobol' design); the Sobol' indices use every row.
 The sensitivity is computed on the margin when every sample has a finite one, otherwise on the
-pass indicator (1 PASS, 0 otherwise), and the data say which.
+pass indicator (1 PASS, 0 otherwise), and the data say which. ``batch_fallbacks`` names each node
+whose batch function failed as a whole on some batch, its first sample and why (those samples ran
+one by one: the same verdicts, without the batching's saving).
 """
 
 from __future__ import annotations
@@ -138,6 +140,8 @@ def build(result: StudyResult) -> dict[str, Any]:
         "sensitivity": "sobol" if plan.method == "sobol" else "spearman",
         "inputs": _inputs(result), "correlations": result.study.correlations, "held": list(result.study.held),
         "requirements": rows,
+        "batch_fallbacks": [{"node": node, "sample": index, "reason": reason}
+                            for node, (index, reason) in sorted(result.fallbacks.items())],
         "summary": {"requirements": len(rows), "targets": len(targeted),
                     "met": sum(r["target_status"] == MET for r in targeted),
                     "missed": sum(r["target_status"] == MISSED for r in targeted),

@@ -70,6 +70,7 @@ class NodeResult:
     message: str = ""
     cause: str | None = None  # the upstream node whose failure reached this one
     measures: dict[str, str] = field(default_factory=dict)  # output -> the series it is measured on
+    batch_fallback: str = ""  # why the block's batch function did not give this result (it was tried and failed)
 
 
 @dataclass(frozen=True)
@@ -134,7 +135,9 @@ class Evaluator:
         samples a node has to compute go to its block's ``batch_function`` in one call when it has
         one (to ``function`` one by one otherwise), and samples whose inputs agree are computed once.
         Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance;
-        what a batch function computed is not cached (it may depend on the batch's other samples)."""
+        what a batch function computed is not cached (it may depend on the batch's other samples).
+        When the batch function fails as a whole (raises, or gives a result count other than the
+        call count) the samples run one by one and their ``NodeResult.batch_fallback`` says why."""
         stores = [self._defaults(model, overrides) for overrides in samples]
         nodes: list[dict[str, NodeResult]] = [{} for _ in stores]
         order = model.usage_order()
@@ -228,11 +231,13 @@ class Evaluator:
             results.append(result)
             if result is None:
                 pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
-        for key, raw, seconds, batched in self._compute(block, [(key, group[0][1]) for key, group in pending.items()]):
+        computed, fallback = self._compute(block, [(key, group[0][1]) for key, group in pending.items()])
+        for key, raw, seconds, batched in computed:
             for k, inputs, prepared in pending[key]:
                 # a batch function's result may depend on the batch (a solver started from its first
                 # sample), so a shared cache never serves it to another evaluation
                 results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared, cache=not batched)
+                results[k].batch_fallback = fallback  # type: ignore[union-attr]
         return results  # type: ignore[return-value]
 
     def _prepare(self, model: SystemModel, usage: ConstraintUsage, block: ConstraintBlock,
@@ -256,17 +261,19 @@ class Evaluator:
 
     @staticmethod
     def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]]
-                 ) -> list[tuple[str, Any, float, bool]]:
+                 ) -> tuple[list[tuple[str, Any, float, bool]], str]:
         """Run the block on each (key, inputs): (key, what the function returned or raised, seconds
-        spent apart from the preparation, whether the batch function gave it). A batch that fails
-        as a whole runs sample by sample, so that an error is charged to the sample that causes it."""
+        spent apart from the preparation, whether the batch function gave it), and why the batch
+        function did not ("" when it did or was not tried). A batch that fails as a whole runs
+        sample by sample, so that an error is charged to the sample that causes it."""
         calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
+        fallback = ""
         if block.batch_function is not None and len(work) > 1:
             started = time.perf_counter()
-            raws = _batch_call(block, calls)
+            raws, fallback = _batch_call(block, calls)
             if raws is not None:
                 share = (time.perf_counter() - started) / len(calls)
-                return [(key, raw, share, True) for (key, _), raw in zip(work, raws, strict=True)]
+                return [(key, raw, share, True) for (key, _), raw in zip(work, raws, strict=True)], ""
         done = []
         for (key, _), call in zip(work, calls, strict=True):
             started = time.perf_counter()
@@ -275,7 +282,7 @@ class Evaluator:
             except Exception as err:  # noqa: BLE001 - any solver failure becomes an ERROR verdict
                 raw = err
             done.append((key, raw, time.perf_counter() - started, False))
-        return done
+        return done, fallback
 
     def _finish(self, node_id: str, block: ConstraintBlock, key: str, inputs: list[InputRecord], raw: Any,
                 seconds: float, *, cache: bool = True) -> NodeResult:
@@ -330,14 +337,18 @@ class Evaluator:
                 values[target] = ValueRecord(target, None, unit, origin, result.status, result.message)
 
 
-def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]]) -> list[Any] | None:
-    """What the block's batch function returns for ``calls``; None when it raises or returns a
-    list of another length."""
+def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]]) -> tuple[list[Any] | None, str]:
+    """What the block's batch function returns for ``calls``, or None and why not (it raised, or
+    returned something other than a list of one result per call)."""
     try:
         raws = block.batch_function(calls)  # type: ignore[misc]
-    except Exception:  # noqa: BLE001 - the caller runs the samples one by one
-        return None
-    return raws if isinstance(raws, list) and len(raws) == len(calls) else None
+    except Exception as err:  # noqa: BLE001 - the caller runs the samples one by one
+        return None, f"{type(err).__name__}: {err}"
+    if not isinstance(raws, list) or len(raws) != len(calls):
+        got = f"{len(raws)} result{'' if len(raws) == 1 else 's'}" if isinstance(raws, list) else \
+            f"a {type(raws).__name__}"
+        return None, f"returned {got} for {len(calls)} calls"
+    return raws, ""
 
 
 @functools.cache

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import math
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -139,3 +140,24 @@ def test_a_sobol_plan_reports_sobol_indices(linear_project: Path) -> None:
     assert line["sensitivity"]["on"] == "margin"  # every margin is finite
     assert indices["Part.x"]["ST"] == pytest.approx(1.0, abs=0.1)  # the force depends on x alone
     assert indices["Part.k"]["ST"] == pytest.approx(0.0, abs=0.05)
+
+
+def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(
+        linear_project: Path, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    copy = shutil.copytree(linear_project, tmp_path / "broken")  # another folder: its own model module
+    model = copy / "model" / "__init__.py"
+    text = model.read_text().replace("function=_weight, equation", "function=_weight, batch_function=_broken, equation")
+    model.write_text(text + '\n\ndef _broken(calls):\n    raise KeyError("a bug in the batch function")\n')
+    out = tmp_path / "robust"
+    main(["robust", "--project", str(copy), "--scheduler", "serial", "--samples", "300", "--out", str(out), "--json"])
+    data = json.loads(capsys.readouterr().out)
+    assert data["batch_fallbacks"] == [{"node": "PAR-WEIGHT", "sample": 0,
+                                        "reason": "KeyError: 'a bug in the batch function'"}]
+    assert "Batch functions that failed" in (out / "robustness.html").read_text()
+    broken = run_study(copy, samples=300, scheduler="serial")
+    reference = run_study(linear_project, samples=300, scheduler="serial")
+    assert set(broken.fallbacks) == {"PAR-WEIGHT"} and not reference.fallbacks
+    for name in ("statuses", "values", "margins"):
+        assert np.array_equal(getattr(reference, name), getattr(broken, name), equal_nan=True), name
+    main(["robust", "--project", str(copy), "--scheduler", "serial", "--samples", "300", "--out", str(out)])
+    assert "warning: the batch function of PAR-WEIGHT failed (first in the batch of sample 0" in capsys.readouterr().err

@@ -81,6 +81,10 @@ def test_a_batch_gives_what_one_evaluation_per_sample_gives(fail: bool):
     assert together[2].nodes["U"].status is NodeStatus.ERROR and "must not be negative" in together[2].nodes["U"].message
     assert together[4].nodes["U"].status is NodeStatus.ERROR  # a NaN input never reaches the function
     assert batch.calls == [[1.0, 3.0, -1.0]]  # one call for the node, equal inputs once, the NaN kept out
+    why = "RuntimeError: the whole batch fails" if fail else ""
+    assert [e.nodes["U"].batch_fallback for e in together[:4]] == [why] * 4  # the samples it computed
+    assert together[4].nodes["U"].batch_fallback == ""  # never reached the function
+    assert {e.nodes["V"].batch_fallback for e in together} == {""}  # no batch function
 
 
 def test_what_a_batch_function_computed_is_not_cached_and_what_ran_one_by_one_is():
@@ -103,6 +107,7 @@ def test_a_batch_function_of_the_wrong_length_is_not_trusted():
     model.element("C").batch_function = lambda calls: [{"y": 0.0}]  # one result for any batch
     results = Evaluator().evaluate_batch(model, SAMPLES[:2])
     assert [e.values["U.y"].value for e in results] == [1.0, 9.0]
+    assert {e.nodes["U"].batch_fallback for e in results} == {"returned 1 result for 2 calls"}
 
 
 @pytest.mark.parametrize("keep", [True, False])
