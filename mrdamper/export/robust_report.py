@@ -197,8 +197,8 @@ def render_html(data: dict[str, Any]) -> str:
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target).</p>",
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
-        "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th><th>margin p05</th>"
-        "<th>unit</th><th>errors</th><th>driver</th></tr>",
+        "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th>"
+        "<th>margin p05</th><th>unit</th><th>errors</th><th>driver</th></tr>",
         *(_requirement_row(r) for r in data["requirements"]), "</table>",
         *_inputs_table(data), *_fallbacks(data),
         "<h2>Requirements</h2>", *(_details(r) for r in data["requirements"]),

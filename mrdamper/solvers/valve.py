@@ -153,8 +153,8 @@ def current_for_force(
     reaches ``force_n`` (N); 0 when the off-state force already does, +inf when not even
     ``max_current_a`` does. The force rises with the current; Brent's method finds where it
     crosses ``force_n`` to within a quarter of ``tolerance_a``, and the current returned is that
-    root plus half the tolerance: at least the crossing and less than ``tolerance_a`` above it,
-    the bracket bisection would leave, in about a third of its force evaluations.
+    root plus half the tolerance: at least the crossing and less than ``tolerance_a`` above it
+    (what bisection to ``tolerance_a`` guarantees), in about half its force evaluations.
     """
     positive("force_n", force_n)
     in_range("max_current_a", max_current_a, 0.0, CURRENT_CHECK_LIMIT_A, "A")
