@@ -9,13 +9,17 @@ curves, same calibrated fluid), and returns both and their deviation; analyses/m
 runs it at 0.5, 1 and 2 A for the variant's geometry and ``WorstDeviation`` keeps the largest
 gap deviation for REQ-CMP-020. The cases solve the base mesh only (no refinement check: the
 change on refinement is below 0.03 % for both designs, benchmarks/design.py). Over a batch of
-designs (the robustness study) the field solutions start from the batch's first converged one
-on the same mesh topology (its field and its factorised Jacobian): the tolerance (1e-8 relative
-residual) is the same, so the results agree with cold solves to that tolerance.
+designs (the robustness study) the field solutions start from the reference design's (the
+study's nominal: solved once per process) on the same mesh topology, its field and its
+factorised Jacobian, so that each design's result depends on that design and the nominal alone,
+not on the rest of its batch; without a reference they start from the batch's first converged
+one. The tolerance (1e-8 relative residual) is the same, so the results agree with cold solves
+to that tolerance.
 """
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
@@ -48,12 +52,14 @@ def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, curren
     return _solve(rod_radius, viscosity, yield_scale, current, velocity, **geometry_values)[0]
 
 
-def _cross_check_batch(calls: Sequence[Mapping[str, Any]]) -> list[dict[str, float] | Exception]:
-    """:func:`_cross_check` of each call; the field solutions start from the first one that
-    converges (the same mesh topology: its field and factorised Jacobian, so that the others
+def _cross_check_batch(calls: Sequence[Mapping[str, Any]], reference: Mapping[str, Any] | None = None
+                       ) -> list[dict[str, float] | Exception]:
+    """:func:`_cross_check` of each call; the field solutions start from the ``reference`` call's
+    (a study's nominal design) when it has one and it converges, else from the first call's that
+    converges (the same mesh topology: the field and the factorised Jacobian, so that the others
     need no factorisation of their own). A call that fails is returned as its exception."""
     results: list[dict[str, float] | Exception] = []
-    start = None
+    start = None if reference is None else _reference_field(tuple(sorted(reference.items())))
     for call in calls:
         try:
             outputs, field = _solve(**call, start=start)
@@ -64,6 +70,16 @@ def _cross_check_batch(calls: Sequence[Mapping[str, Any]]) -> list[dict[str, flo
             start = field
         results.append(outputs)
     return results
+
+
+@functools.lru_cache(maxsize=8)
+def _reference_field(call: tuple[tuple[str, Any], ...]) -> FemResult | None:
+    """The field solution of a reference call (its items, sorted), solved cold once per process;
+    None when it fails (the batch then starts from its own first)."""
+    try:
+        return _solve(**dict(call))[1]
+    except Exception:  # noqa: BLE001 - each call of the batch meets its own error
+        return None
 
 
 def _solve(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,

@@ -5,8 +5,9 @@ once (:func:`prepared`), evaluates the nominal design once and keeps those resul
 of every sample: a node whose inputs a sample does not change (the calibration, a case that
 depends on no sampled value) is then not recomputed. The samples of a batch are evaluated
 together (:meth:`~mrdamper.sysml.evaluator.Evaluator.evaluate_batch`): node by node, the
-samples a node computes go to its block's batch function in one call (the simulations run in
-one compiled kernel call, the field solutions of a batch start from its first sample's). They
+samples a node computes go to its block's batch function in one call, with the node's nominal
+call as its reference (the simulations run in one compiled kernel call, the field solutions
+start from the nominal design's, so a sample's values do not depend on its batch). They
 read the base through a :class:`SampleCache` that keeps the batch's own results (their values:
 the time histories are dropped as each node returns) only as long as the batch, so memory stays
 flat however many samples a worker runs, and nothing of a sample is written to disk. Each sample's verdicts come from one
@@ -178,7 +179,7 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     messages: dict[str, tuple[int, str]] = {}
     samples = [{p: float(v) for p, v in zip(task.paths, row, strict=True)} for row in task.values]
     evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
-    evaluations = evaluator.evaluate_batch(ready.model, samples)
+    evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.nominal.evaluation)
     fallbacks: dict[str, tuple[int, str]] = {}
     for row, evaluation in enumerate(evaluations):
         for node, result in evaluation.nodes.items():

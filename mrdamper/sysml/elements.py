@@ -195,7 +195,9 @@ class Outcome:
 ConstraintFunction = Callable[..., Mapping[str, float] | Outcome]
 #: A constraint function over a batch: the keyword arguments of each sample in, one result per
 #: sample out (the outputs :data:`ConstraintFunction` would return, or the exception it would raise).
-BatchFunction = Callable[[Sequence[Mapping[str, Any]]], list[Any]]
+#: One that takes a keyword ``reference`` is also given the node's call in a reference evaluation
+#: (a study's nominal design; None without one), e.g. to start an iterative solver there.
+BatchFunction = Callable[..., list[Any]]
 
 
 class ConstraintBlock(Element):

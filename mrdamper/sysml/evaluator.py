@@ -130,14 +130,19 @@ class Evaluator:
         """Evaluate every node. ``overrides`` replace value defaults (in the value's unit)."""
         return self.evaluate_batch(model, [overrides or {}])[0]
 
-    def evaluate_batch(self, model: SystemModel, samples: Sequence[Mapping[str, float | str]]) -> list[Evaluation]:
+    def evaluate_batch(self, model: SystemModel, samples: Sequence[Mapping[str, float | str]], *,
+                       reference: Evaluation | None = None) -> list[Evaluation]:
         """Evaluate every node once for each set of overrides in ``samples``, node by node: the
         samples a node has to compute go to its block's ``batch_function`` in one call when it has
         one (to ``function`` one by one otherwise), and samples whose inputs agree are computed once.
         Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance;
         what a batch function computed is not cached (it may depend on the batch's other samples).
         When the batch function fails as a whole (raises, or gives a result count other than the
-        call count) the samples run one by one and their ``NodeResult.batch_fallback`` says why."""
+        call count) the samples run one by one and their ``NodeResult.batch_fallback`` says why.
+        A batch function that takes ``reference`` is given the node's call in ``reference`` (an
+        evaluation of the same model, e.g. the nominal design), or None where it has none; given
+        one, it computes even a single sample, so that what a sample gets does not depend on the
+        rest of its batch."""
         stores = [self._defaults(model, overrides) for overrides in samples]
         nodes: list[dict[str, NodeResult]] = [{} for _ in stores]
         order = model.usage_order()
@@ -147,7 +152,7 @@ class Evaluator:
             for node_id in generation:
                 if self._progress is not None:
                     self._progress(node_id, done, total)
-                for k, result in enumerate(self._evaluate_node(model, node_id, stores)):
+                for k, result in enumerate(self._evaluate_node(model, node_id, stores, _call_in(reference, node_id))):
                     nodes[k][node_id] = result
                     self._store_outputs(model, result, stores[k])
                 done += 1
@@ -213,8 +218,10 @@ class Evaluator:
                 inputs.append(InputRecord(param.name, value, param.unit, binding.value))
         return inputs, None
 
-    def _evaluate_node(self, model: SystemModel, node_id: str, stores: list[dict[str, ValueRecord]]) -> list[NodeResult]:
-        """The node's result in each store: cached, failed on its inputs, or computed."""
+    def _evaluate_node(self, model: SystemModel, node_id: str, stores: list[dict[str, ValueRecord]],
+                       reference: dict[str, Any] | None = None) -> list[NodeResult]:
+        """The node's result in each store: cached, failed on its inputs, or computed
+        (``reference``: the node's call in a reference evaluation, for its batch function)."""
         usage = model.element(node_id)
         if not isinstance(usage, ConstraintUsage) or usage.type not in model:
             return [NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")
@@ -231,7 +238,7 @@ class Evaluator:
             results.append(result)
             if result is None:
                 pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
-        computed, fallback = self._compute(block, [(key, group[0][1]) for key, group in pending.items()])
+        computed, fallback = self._compute(block, [(key, group[0][1]) for key, group in pending.items()], reference)
         for key, raw, seconds, batched in computed:
             for k, inputs, prepared in pending[key]:
                 # a batch function's result may depend on the batch (a solver started from its first
@@ -260,17 +267,19 @@ class Evaluator:
                           time.perf_counter() - started, cached=True, measures=dict(measures)), inputs, key
 
     @staticmethod
-    def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]]
-                 ) -> tuple[list[tuple[str, Any, float, bool]], str]:
+    def _compute(block: ConstraintBlock, work: list[tuple[str, list[InputRecord]]],
+                 reference: dict[str, Any] | None = None) -> tuple[list[tuple[str, Any, float, bool]], str]:
         """Run the block on each (key, inputs): (key, what the function returned or raised, seconds
         spent apart from the preparation, whether the batch function gave it), and why the batch
         function did not ("" when it did or was not tried). A batch that fails as a whole runs
         sample by sample, so that an error is charged to the sample that causes it."""
         calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
         fallback = ""
-        if block.batch_function is not None and len(work) > 1:
+        batch = block.batch_function
+        referenced = batch is not None and reference is not None and _takes_reference(batch)
+        if batch is not None and (len(work) > 1 or (referenced and len(work) == 1)):
             started = time.perf_counter()
-            raws, fallback = _batch_call(block, calls)
+            raws, fallback = _batch_call(block, calls, reference)
             if raws is not None:
                 share = (time.perf_counter() - started) / len(calls)
                 return [(key, raw, share, True) for (key, _), raw in zip(work, raws, strict=True)], ""
@@ -337,11 +346,33 @@ class Evaluator:
                 values[target] = ValueRecord(target, None, unit, origin, result.status, result.message)
 
 
-def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]]) -> tuple[list[Any] | None, str]:
-    """What the block's batch function returns for ``calls``, or None and why not (it raised, or
-    returned something other than a list of one result per call)."""
+def _call_in(evaluation: Evaluation | None, node_id: str) -> dict[str, Any] | None:
+    """The keyword arguments the node's function had in ``evaluation`` (None if it has no such node)."""
+    if evaluation is None or node_id not in evaluation.nodes:
+        return None
+    result = evaluation.nodes[node_id]
+    return {i.parameter: i.value for i in result.inputs} if result.status is NodeStatus.OK else None
+
+
+@functools.cache
+def _takes_reference(function: Callable[..., object]) -> bool:
     try:
-        raws = block.batch_function(calls)  # type: ignore[misc]
+        return "reference" in inspect.signature(function).parameters
+    except (TypeError, ValueError):  # no signature to read
+        return False
+
+
+def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]], reference: dict[str, Any] | None = None
+                ) -> tuple[list[Any] | None, str]:
+    """What the block's batch function returns for ``calls`` (and ``reference``, when it takes
+    one), or None and why not (it raised, or returned something other than a list of one result
+    per call)."""
+    function = block.batch_function
+    try:
+        if _takes_reference(function):  # type: ignore[arg-type]
+            raws = function(calls, reference=reference)  # type: ignore[misc]
+        else:
+            raws = function(calls)  # type: ignore[misc]
     except Exception as err:  # noqa: BLE001 - the caller runs the samples one by one
         return None, f"{type(err).__name__}: {err}"
     if not isinstance(raws, list) or len(raws) != len(calls):

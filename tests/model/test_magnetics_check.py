@@ -66,6 +66,20 @@ def test_a_batch_of_designs_gives_each_design_its_own_cross_check(project):
     assert batch[1]["fem_gap_flux_density"] < batch[0]["fem_gap_flux_density"]  # a wider gap carries less flux
 
 
+def test_from_a_reference_design_each_design_gets_the_same_bits_in_any_batch(project):
+    block = project.model.element("MagneticsCrossCheck")
+    base = _inputs(thesis_geometry(), 1.0)
+    calls = [{**base, "gap": base["gap"] + 3e-5}, {**base, "piston_radius": 0.0194}, {**base, "viscosity": 0.2}]
+    forward = block.batch_function(calls, reference=base)
+    backward = block.batch_function(calls[::-1], reference=base)
+    alone = [block.batch_function([call], reference=base)[0] for call in calls]
+    assert forward == backward[::-1] == alone  # a design's result depends on it and the reference alone
+    for call, together in zip(calls, forward, strict=True):
+        cold = block.function(**call)
+        for name in ("fem_gap_flux_density", "fem_force", "fem_steel_section_max", "leakage_fraction"):
+            assert together[name] == pytest.approx(cold[name], rel=1e-8), name
+
+
 def test_the_worst_deviation_is_the_largest_of_the_three(project):
     worst = project.model.element("WorstDeviation").function
     for values in ((1.0, 3.0, 2.0), (3.0, 1.0, 2.0), (1.0, 2.0, 3.0)):

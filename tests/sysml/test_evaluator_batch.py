@@ -120,3 +120,28 @@ def test_an_evaluator_that_keeps_no_series_keeps_the_values_alone(keep: bool):
     assert node.outputs == {"y": 9.0}
     assert (set(node.series), node.measures) == (({"t"}, {"y": "t"}) if keep else (set(), {}))
     assert set(evaluator.evaluate(model, SAMPLES[1]).nodes["V"].series) == ({"t"} if keep else set())
+
+
+class ReferencedBatch(Batch):
+    """A :class:`Batch` that also takes the node's call in a reference evaluation."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.references: list[Mapping[str, Any] | None] = []
+
+    def __call__(self, calls: Sequence[Mapping[str, Any]], reference: Mapping[str, Any] | None = None) -> list[Any]:
+        self.references.append(reference)
+        return super().__call__(calls)
+
+
+def test_a_batch_function_that_takes_a_reference_gets_the_nodes_call_in_it_even_for_one_sample():
+    batch = ReferencedBatch()
+    model = _model(batch)
+    nominal = Evaluator().evaluate(model, {"B.x": 5.0})
+    assert batch.calls == []  # one sample and no reference: the plain function
+    results = Evaluator().evaluate_batch(model, SAMPLES[:2], reference=nominal)
+    alone = Evaluator().evaluate_batch(model, SAMPLES[1:2], reference=nominal)
+    assert batch.calls == [[1.0, 3.0], [3.0]] and batch.references == [{"x": 5.0}, {"x": 5.0}]
+    assert [e.values["V.y"].value for e in results] == [1.0, 81.0] and alone[0].values["V.y"].value == 81.0
+    Evaluator().evaluate_batch(model, SAMPLES[:2])
+    assert batch.references[-1] is None  # no reference evaluation
