@@ -64,6 +64,12 @@ def _run(args: argparse.Namespace) -> int:
     plan = data["plan"]
     print(f"{plan['evaluations']} samples ({plan['method']}, seed {plan['seed']}) of {len(data['requirements'])} "
           f"requirements on {result.where} in {result.seconds:.1f} s; reports in {args.out}")
+    s = data["summary"]
+    if s["samples_with_errors"]:
+        first = s["first_error"]
+        print(f"warning: {s['samples_with_errors']} of {plan['evaluations']} samples have an ERROR verdict, which "
+              f"never passes; the first, sample {first['sample']} ({first['requirement']}): {first['text']}",
+              file=sys.stderr)
     for fallback in data["batch_fallbacks"]:
         print(f"warning: the batch function of {fallback['node']} failed (first in the batch of sample "
               f"{fallback['sample']}: {fallback['reason']}); the samples of such batches ran one by one",

@@ -173,6 +173,15 @@ def _details(r: dict[str, Any]) -> str:
     return "".join(parts)
 
 
+def _errors(summary: dict[str, Any]) -> str:
+    """A sentence on the samples with an ERROR verdict (empty when there are none)."""
+    first = summary["first_error"]
+    if not summary["samples_with_errors"] or first is None:
+        return ""
+    return (f" {summary['samples_with_errors']} samples have an ERROR verdict (never a PASS); the first, sample "
+            f"{first['sample']} ({escape(first['requirement'])}): {escape(first['text'])}")
+
+
 def _fallbacks(data: dict[str, Any]) -> list[str]:
     """A note for each node whose batch function failed (its samples ran one by one)."""
     if not data["batch_fallbacks"]:
@@ -194,7 +203,8 @@ def render_html(data: dict[str, Any]) -> str:
         f"<p>Study {escape(data['study'])} ({escape(data['study_file'])}): {escape(data['doc'])}</p>",
         f"<p>Plan {escape(plan['method'])}, {plan['evaluations']} evaluations ({plan['independent']} independent), "
         f"seed {plan['seed']}. Driver: {escape(method)}. Targets: {s['targets']} ({s['met']} met, {s['missed']} "
-        f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target).</p>",
+        f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target)."
+        f"{_errors(s)}</p>",
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
         "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th>"

@@ -9,7 +9,9 @@ samples (every sample, or the A and B rows of a Sobol' design); the Sobol' indic
 The sensitivity is computed on the margin when every sample has a finite one, otherwise on the
 pass indicator (1 PASS, 0 otherwise), and the data say which. ``batch_fallbacks`` names each node
 whose batch function failed as a whole on some batch, its first sample and why (those samples ran
-one by one: the same verdicts, without the batching's saving).
+one by one: the same verdicts, without the batching's saving). The summary counts the samples
+with an ERROR verdict and gives the earliest message of a requirement that has one (the root
+cause's, not a parent's).
 """
 
 from __future__ import annotations
@@ -124,6 +126,17 @@ def _relative(file: str, root: Path) -> str:
     return str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
 
 
+def _first_error(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
+    """The earliest message of a requirement with an ERROR sample, and whose: a requirement judged
+    on its own value before one whose message only names its derived requirements."""
+    found = [(r["message"]["sample"], bool(r["children"]), r["id"], r["message"]["text"])
+             for r in rows if r["errors"] and r["message"]]
+    if not found:
+        return None
+    sample, _, rid, text = min(found)
+    return {"sample": sample, "requirement": rid, "text": text}
+
+
 def build(result: StudyResult) -> dict[str, Any]:
     """The study's plain data: plan, inputs, correlations, one row per requirement, summary."""
     project = result.nominal.project
@@ -143,6 +156,8 @@ def build(result: StudyResult) -> dict[str, Any]:
         "batch_fallbacks": [{"node": node, "sample": index, "reason": reason}
                             for node, (index, reason) in sorted(result.fallbacks.items())],
         "summary": {"requirements": len(rows), "targets": len(targeted),
+                    "samples_with_errors": int(np.sum(np.any(result.statuses == _ERROR, axis=1))),
+                    "first_error": _first_error(rows),
                     "met": sum(r["target_status"] == MET for r in targeted),
                     "missed": sum(r["target_status"] == MISSED for r in targeted),
                     "unproven": sum(r["target_status"] == UNPROVEN for r in targeted)},

@@ -96,6 +96,24 @@ def test_an_error_in_a_sample_is_counted_and_never_passes(linear_project: Path, 
     assert line["passes"] + line["fails"] == 200 - negative
     assert "ValueError" in line["message"]["text"]
     assert line["message"]["sample"] == int(np.argmax(result.inputs[:, 1] < 0.0))
+    data = summary.build(result)
+    assert data["summary"]["samples_with_errors"] == negative  # REQ-L-001 and its parent, the same samples
+    assert data["summary"]["first_error"] == {"sample": line["message"]["sample"], "requirement": "REQ-L-001",
+                                              "text": line["message"]["text"]}  # the cause, not its parent
+
+
+def test_the_command_warns_of_samples_with_errors(linear_project: Path, write_study, tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture) -> None:
+    write_study(linear_project, """
+        study: default
+        plan: {method: monte-carlo, samples: 40, seed: 3}
+        inputs:
+          Part.delay: {distribution: uniform, low: -1 ms, high: 1 ms, source: test}
+    """)
+    main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert "samples have an ERROR verdict, which never passes; the first, sample" in err and "ValueError" in err
+    assert "samples have an ERROR verdict (never a PASS)" in (tmp_path / "out" / "robustness.html").read_text()
 
 
 def test_same_seed_gives_the_same_arrays_here_and_on_a_local_dask_cluster(linear_project: Path) -> None:
