@@ -102,7 +102,7 @@ def fem_share(study: Study, inputs: np.ndarray) -> None:
         started = time.perf_counter()
         if how == "one batch":
             evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
-            evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.nominal.evaluation)
+            evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.reference)
         else:
             evaluations = [Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False).evaluate(  # type: ignore[arg-type]
                 ready.model, sample) for sample in samples]

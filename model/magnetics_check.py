@@ -10,10 +10,10 @@ runs it at 0.5, 1 and 2 A for the variant's geometry and ``WorstDeviation`` keep
 gap deviation for REQ-CMP-020. The cases solve the base mesh only (no refinement check: the
 change on refinement is below 0.03 % for both designs, benchmarks/design.py). Over a batch of
 designs (the robustness study) the field solutions start from the reference design's (the
-study's nominal: solved once per process) on the same mesh topology, its field and its
-factorised Jacobian, so that each design's result depends on that design and the nominal alone,
-not on the rest of its batch; without a reference they start from the batch's first converged
-one. The tolerance (1e-8 relative residual) is the same, so the results agree with cold solves
+study's nominal: solved from A = 0 once more per process) on the same mesh topology, its field
+and its factorised Jacobian, so that each design's result depends on that design and the
+nominal alone, not on the rest of its batch (every design is solved cold when the nominal's
+fails); without a reference they start from the batch's first converged one. The tolerance (1e-8 relative residual) is the same, so the results agree with cold solves
 to that tolerance.
 """
 
@@ -54,19 +54,22 @@ def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, curren
 
 def _cross_check_batch(calls: Sequence[Mapping[str, Any]], reference: Mapping[str, Any] | None = None
                        ) -> list[dict[str, float] | Exception]:
-    """:func:`_cross_check` of each call; the field solutions start from the ``reference`` call's
-    (a study's nominal design) when it has one and it converges, else from the first call's that
-    converges (the same mesh topology: the field and the factorised Jacobian, so that the others
-    need no factorisation of their own). A call that fails is returned as its exception."""
+    """:func:`_cross_check` of each call. Given a ``reference`` call (a study's nominal design)
+    whose field converges, every field starts from that one (on the same mesh topology: its field
+    and factorised Jacobian, so that no call needs a factorisation of its own); given one that is
+    empty or fails, every call is solved from A = 0, so a call's result never depends on the
+    others; without a reference, the fields start from the first call's that converges. A call
+    that fails is returned as its exception."""
     results: list[dict[str, float] | Exception] = []
-    start = None if reference is None else _reference_field(tuple(sorted(reference.items())))
+    start = None if not reference else _reference_field(tuple(sorted(reference.items())))
+    chain = reference is None
     for call in calls:
         try:
             outputs, field = _solve(**call, start=start)
         except Exception as err:  # noqa: BLE001 - the evaluator makes it this sample's ERROR
             results.append(err)
             continue
-        if start is None:
+        if start is None and chain:
             start = field
         results.append(outputs)
     return results
@@ -74,8 +77,10 @@ def _cross_check_batch(calls: Sequence[Mapping[str, Any]], reference: Mapping[st
 
 @functools.lru_cache(maxsize=8)
 def _reference_field(call: tuple[tuple[str, Any], ...]) -> FemResult | None:
-    """The field solution of a reference call (its items, sorted), solved cold once per process;
-    None when it fails (the batch then starts from its own first)."""
+    """The field solution of a reference call (its items, sorted) from A = 0, solved once per
+    process (apart from the nominal evaluation's own solve, which is not kept: a process-wide
+    memo of the plain function would serve later evaluations results the evaluator's cache
+    rules know nothing of); None when it fails."""
     try:
         return _solve(**dict(call))[1]
     except Exception:  # noqa: BLE001 - each call of the batch meets its own error

@@ -37,6 +37,20 @@ def _line(r: dict[str, Any]) -> str:
             f"{target:<16} {drives}")
 
 
+def _warn(data: dict[str, Any]) -> None:
+    """On stderr (with --json too): the samples with an ERROR verdict, and the batch functions that failed."""
+    s = data["summary"]
+    if s["samples_with_errors"]:
+        first = s["first_error"]
+        print(f"warning: {s['samples_with_errors']} of {data['plan']['evaluations']} samples have an ERROR verdict, "
+              f"which never passes; the first, sample {first['sample']} ({first['requirement']}): {first['text']}",
+              file=sys.stderr)
+    for fallback in data["batch_fallbacks"]:
+        print(f"warning: the batch function of {fallback['node']} failed on samples that succeed alone (first in "
+              f"the batch of sample {fallback['sample']}: {fallback['reason']}); those batches ran one by one",
+              file=sys.stderr)
+
+
 def _run(args: argparse.Namespace) -> int:
     from mrdamper.errors import LoadError  # noqa: PLC0415 - keep `mrdamper --help` light
     from mrdamper.export.robust_report import render_json, write_report  # noqa: PLC0415
@@ -55,6 +69,7 @@ def _run(args: argparse.Namespace) -> int:
     data = summary.build(result)
     write_report(data, args.out)
     failed = summary.failed_targets(data)
+    _warn(data)
     if args.json:
         print(render_json(data), end="")
         return 1 if failed else 0
@@ -64,16 +79,6 @@ def _run(args: argparse.Namespace) -> int:
     plan = data["plan"]
     print(f"{plan['evaluations']} samples ({plan['method']}, seed {plan['seed']}) of {len(data['requirements'])} "
           f"requirements on {result.where} in {result.seconds:.1f} s; reports in {args.out}")
-    s = data["summary"]
-    if s["samples_with_errors"]:
-        first = s["first_error"]
-        print(f"warning: {s['samples_with_errors']} of {plan['evaluations']} samples have an ERROR verdict, which "
-              f"never passes; the first, sample {first['sample']} ({first['requirement']}): {first['text']}",
-              file=sys.stderr)
-    for fallback in data["batch_fallbacks"]:
-        print(f"warning: the batch function of {fallback['node']} failed (first in the batch of sample "
-              f"{fallback['sample']}: {fallback['reason']}); the samples of such batches ran one by one",
-              file=sys.stderr)
     for row in failed:
         print(f"target: {row['id']} P(PASS) {row['p_pass']:.4f}, 95 % lower bound {row['interval'][0]:.4f} "
               f"< {row['target']:g} ({row['target_status']})")

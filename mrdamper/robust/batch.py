@@ -98,6 +98,7 @@ class Prepared:
     model: SystemModel  # the project's model adapted to the study (mrdamper.robust.adapt)
     paths: tuple[str, ...]
     held: tuple[str, ...]
+    reference: Evaluation  # the adapted model's evaluation at the nominal values (batch functions start there)
 
 
 @dataclass(frozen=True)
@@ -145,9 +146,11 @@ def prepared(root: str | None, variant: str | None, paths: tuple[str, ...], held
     (cached per process)."""
     base = nominal(root, variant)
     model = study_model(base.project.model, base.evaluation, sampled=paths, held=held)
+    reference = base.evaluation
     if model is not base.project.model:  # the adapted model's own nominal results, as the base of every sample
-        Evaluator(cache=base.cache).evaluate(model, nominal_overrides(base, paths))  # type: ignore[arg-type]
-    return Prepared(base, model, paths, held)
+        evaluator = Evaluator(cache=base.cache)  # type: ignore[arg-type]
+        reference = evaluator.evaluate(model, nominal_overrides(base, paths))
+    return Prepared(base, model, paths, held, reference)
 
 
 def nominal_overrides(base: Nominal, paths: Iterable[str]) -> dict[str, float]:
@@ -179,7 +182,7 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     messages: dict[str, tuple[int, str]] = {}
     samples = [{p: float(v) for p, v in zip(task.paths, row, strict=True)} for row in task.values]
     evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
-    evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.nominal.evaluation)
+    evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.reference)
     fallbacks: dict[str, tuple[int, str]] = {}
     for row, evaluation in enumerate(evaluations):
         for node, result in evaluation.nodes.items():

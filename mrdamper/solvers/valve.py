@@ -158,7 +158,7 @@ def current_for_force(
     """
     positive("force_n", force_n)
     in_range("max_current_a", max_current_a, 0.0, CURRENT_CHECK_LIMIT_A, "A")
-    positive("tolerance_a", tolerance_a)
+    in_range("tolerance_a", tolerance_a, 1e-12, CURRENT_CHECK_LIMIT_A, "A")  # finer meets brentq's own rtol
 
     def shortfall(current_a: float) -> float:
         force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model)

@@ -196,7 +196,8 @@ ConstraintFunction = Callable[..., Mapping[str, float] | Outcome]
 #: A constraint function over a batch: the keyword arguments of each sample in, one result per
 #: sample out (the outputs :data:`ConstraintFunction` would return, or the exception it would raise).
 #: One that takes a keyword ``reference`` is also given the node's call in a reference evaluation
-#: (a study's nominal design; None without one), e.g. to start an iterative solver there.
+#: (a study's nominal design), e.g. to start an iterative solver there: {} when the node did not
+#: succeed there, None without a reference evaluation.
 BatchFunction = Callable[..., list[Any]]
 
 

@@ -138,11 +138,13 @@ class Evaluator:
         Each evaluation is what :meth:`evaluate` of its overrides gives, to the solvers' tolerance;
         what a batch function computed is not cached (it may depend on the batch's other samples).
         When the batch function fails as a whole (raises, or gives a result count other than the
-        call count) the samples run one by one and their ``NodeResult.batch_fallback`` says why.
+        call count) the samples run one by one; when none of them then fails, the batch function
+        failed on good samples (a bug in it) and their ``NodeResult.batch_fallback`` says why.
         A batch function that takes ``reference`` is given the node's call in ``reference`` (an
-        evaluation of the same model, e.g. the nominal design), or None where it has none; given
-        one, it computes even a single sample, so that what a sample gets does not depend on the
-        rest of its batch."""
+        evaluation of the same model, e.g. the nominal design): a mapping, empty when the node
+        did not succeed there, or None without a reference evaluation; given one, it computes
+        even a single sample, so that what a sample gets need not depend on the rest of its
+        batch."""
         stores = [self._defaults(model, overrides) for overrides in samples]
         nodes: list[dict[str, NodeResult]] = [{} for _ in stores]
         order = model.usage_order()
@@ -242,7 +244,7 @@ class Evaluator:
         for key, raw, seconds, batched in computed:
             for k, inputs, prepared in pending[key]:
                 # a batch function's result may depend on the batch (a solver started from its first
-                # sample), so a shared cache never serves it to another evaluation
+                # sample, without a reference), so a shared cache never serves it to another evaluation
                 results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared, cache=not batched)
                 results[k].batch_fallback = fallback  # type: ignore[union-attr]
         return results  # type: ignore[return-value]
@@ -271,8 +273,9 @@ class Evaluator:
                  reference: dict[str, Any] | None = None) -> tuple[list[tuple[str, Any, float, bool]], str]:
         """Run the block on each (key, inputs): (key, what the function returned or raised, seconds
         spent apart from the preparation, whether the batch function gave it), and why the batch
-        function did not ("" when it did or was not tried). A batch that fails as a whole runs
-        sample by sample, so that an error is charged to the sample that causes it."""
+        function did not ("" when it did, was not tried, or failed because a sample fails alone
+        too). A batch that fails as a whole runs sample by sample, so that an error is charged to
+        the sample that causes it."""
         calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
         fallback = ""
         batch = block.batch_function
@@ -291,6 +294,8 @@ class Evaluator:
             except Exception as err:  # noqa: BLE001 - any solver failure becomes an ERROR verdict
                 raw = err
             done.append((key, raw, time.perf_counter() - started, False))
+        if any(isinstance(raw, Exception) for _, raw, _, _ in done):
+            fallback = ""  # a sample that fails alone explains the batch's failure; its ERROR says so
         return done, fallback
 
     def _finish(self, node_id: str, block: ConstraintBlock, key: str, inputs: list[InputRecord], raw: Any,
@@ -347,14 +352,16 @@ class Evaluator:
 
 
 def _call_in(evaluation: Evaluation | None, node_id: str) -> dict[str, Any] | None:
-    """The keyword arguments the node's function had in ``evaluation`` (None if it has no such node)."""
-    if evaluation is None or node_id not in evaluation.nodes:
+    """The keyword arguments the node's function had in ``evaluation``: None without an
+    evaluation, {} when the evaluation has no successful result of the node."""
+    if evaluation is None:
         return None
-    result = evaluation.nodes[node_id]
-    return {i.parameter: i.value for i in result.inputs} if result.status is NodeStatus.OK else None
+    result = evaluation.nodes.get(node_id)
+    if result is None or result.status is not NodeStatus.OK:
+        return {}
+    return {i.parameter: i.value for i in result.inputs}
 
 
-@functools.cache
 def _takes_reference(function: Callable[..., object]) -> bool:
     try:
         return "reference" in inspect.signature(function).parameters

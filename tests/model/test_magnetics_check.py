@@ -74,10 +74,15 @@ def test_from_a_reference_design_each_design_gets_the_same_bits_in_any_batch(pro
     backward = block.batch_function(calls[::-1], reference=base)
     alone = [block.batch_function([call], reference=base)[0] for call in calls]
     assert forward == backward[::-1] == alone  # a design's result depends on it and the reference alone
-    for call, together in zip(calls, forward, strict=True):
-        cold = block.function(**call)
+    cold = [block.function(**call) for call in calls]
+    for together, plain in zip(forward, cold, strict=True):
         for name in ("fem_gap_flux_density", "fem_force", "fem_steel_section_max", "leakage_fraction"):
-            assert together[name] == pytest.approx(cold[name], rel=1e-8), name
+            assert together[name] == pytest.approx(plain[name], rel=1e-8), name
+    other = block.batch_function(calls, reference={**base, "current": 0.9})
+    assert other != forward  # the start is the reference's: another reference, other low bits
+    # a reference that did not succeed (empty) or that fails (25 A): every design solved from A = 0
+    assert block.batch_function(calls, reference={}) == cold
+    assert block.batch_function(calls[::-1], reference={**base, "current": 25.0}) == cold[::-1]
 
 
 def test_the_worst_deviation_is_the_largest_of_the_three(project):

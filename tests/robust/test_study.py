@@ -168,7 +168,9 @@ def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(
     model.write_text(text + '\n\ndef _broken(calls):\n    raise KeyError("a bug in the batch function")\n')
     out = tmp_path / "robust"
     main(["robust", "--project", str(copy), "--scheduler", "serial", "--samples", "300", "--out", str(out), "--json"])
-    data = json.loads(capsys.readouterr().out)
+    captured = capsys.readouterr()
+    assert "warning: the batch function of PAR-WEIGHT failed" in captured.err  # with --json too
+    data = json.loads(captured.out)
     assert data["batch_fallbacks"] == [{"node": "PAR-WEIGHT", "sample": 0,
                                         "reason": "KeyError: 'a bug in the batch function'"}]
     assert "Batch functions that failed" in (out / "robustness.html").read_text()
@@ -178,4 +180,5 @@ def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(
     for name in ("statuses", "values", "margins"):
         assert np.array_equal(getattr(reference, name), getattr(broken, name), equal_nan=True), name
     main(["robust", "--project", str(copy), "--scheduler", "serial", "--samples", "300", "--out", str(out)])
-    assert "warning: the batch function of PAR-WEIGHT failed (first in the batch of sample 0" in capsys.readouterr().err
+    warning = "warning: the batch function of PAR-WEIGHT failed on samples that succeed alone (first in the batch"
+    assert warning in capsys.readouterr().err

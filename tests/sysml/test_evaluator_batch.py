@@ -81,10 +81,15 @@ def test_a_batch_gives_what_one_evaluation_per_sample_gives(fail: bool):
     assert together[2].nodes["U"].status is NodeStatus.ERROR and "must not be negative" in together[2].nodes["U"].message
     assert together[4].nodes["U"].status is NodeStatus.ERROR  # a NaN input never reaches the function
     assert batch.calls == [[1.0, 3.0, -1.0]]  # one call for the node, equal inputs once, the NaN kept out
-    why = "RuntimeError: the whole batch fails" if fail else ""
-    assert [e.nodes["U"].batch_fallback for e in together[:4]] == [why] * 4  # the samples it computed
-    assert together[4].nodes["U"].batch_fallback == ""  # never reached the function
+    # x = -1 fails alone too, which explains the batch's failure: no fallback is reported
+    assert {e.nodes["U"].batch_fallback for e in together} == {""}
     assert {e.nodes["V"].batch_fallback for e in together} == {""}  # no batch function
+
+
+def test_a_batch_function_that_fails_on_good_samples_is_reported():
+    together = Evaluator().evaluate_batch(_model(Batch(fail=True)), [*SAMPLES[:2], SAMPLES[4]])
+    assert [e.values["U.y"].value for e in together[:2]] == [1.0, 9.0]  # computed one by one
+    assert [e.nodes["U"].batch_fallback for e in together] == ["RuntimeError: the whole batch fails"] * 2 + [""]
 
 
 def test_what_a_batch_function_computed_is_not_cached_and_what_ran_one_by_one_is():
@@ -145,3 +150,21 @@ def test_a_batch_function_that_takes_a_reference_gets_the_nodes_call_in_it_even_
     assert [e.values["V.y"].value for e in results] == [1.0, 81.0] and alone[0].values["V.y"].value == 81.0
     Evaluator().evaluate_batch(model, SAMPLES[:2])
     assert batch.references[-1] is None  # no reference evaluation
+
+
+def test_a_reference_evaluation_without_the_nodes_success_gives_an_empty_call():
+    batch = ReferencedBatch()
+    model = _model(batch)
+    failed = Evaluator().evaluate(model, {"B.x": -5.0})  # U fails there
+    Evaluator().evaluate_batch(model, SAMPLES[:2], reference=failed)
+    assert batch.references == [{}]
+
+
+def test_a_batch_function_with_a_reference_that_raises_runs_its_samples_one_by_one():
+    batch = ReferencedBatch()
+    batch.fail = True
+    model = _model(batch)
+    nominal = Evaluator().evaluate(model, {"B.x": 5.0})
+    alone = Evaluator().evaluate_batch(model, SAMPLES[1:2], reference=nominal)
+    assert alone[0].values["U.y"].value == 9.0 and batch.references == [{"x": 5.0}]
+    assert alone[0].nodes["U"].batch_fallback == "RuntimeError: the whole batch fails"
