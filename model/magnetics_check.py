@@ -13,8 +13,8 @@ designs (the robustness study) the field solutions start from the reference desi
 study's nominal: solved from A = 0 once more per process) on the same mesh topology, its field
 and its factorised Jacobian, so that each design's result depends on that design and the
 nominal alone, not on the rest of its batch (every design is solved cold when the nominal's
-fails); without a reference they start from the batch's first converged one. The tolerance (1e-8 relative residual) is the same, so the results agree with cold solves
-to that tolerance.
+fails); without a reference they start from the batch's first converged one. The tolerance
+(1e-8 relative residual) is the same, so the results agree with cold solves to that tolerance.
 """
 
 from __future__ import annotations
