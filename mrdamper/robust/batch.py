@@ -171,11 +171,19 @@ def warm(root: str | None, variant: str | None, paths: tuple[str, ...], held: tu
     return len(prepared(root, variant, paths, held).nominal.requirement_ids)
 
 
+def verdict_row(verdicts: list[Verdict]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """One sample's verdicts (in requirement id order) as a row of each per-sample array: status
+    codes, values and margins in the criteria's units (NaN where a verdict has none)."""
+    statuses = np.array([_CODE[v.status] for v in verdicts], dtype=np.int8)
+    values = np.array([np.nan if v.value is None else v.value for v in verdicts])
+    margins = np.array([np.nan if v.margin is None else v.margin for v in verdicts])
+    return statuses, values, margins
+
+
 def evaluate_batch(task: BatchTask) -> BatchResult:
     """Evaluate every sample of a batch (the function a Dask task runs)."""
     ready = prepared(task.root, task.variant, task.paths, task.held)
-    ids = ready.nominal.requirement_ids
-    n, r = task.values.shape[0], len(ids)
+    n, r = task.values.shape[0], len(ready.nominal.requirement_ids)
     statuses = np.empty((n, r), dtype=np.int8)
     values = np.full((n, r), np.nan)
     margins = np.full((n, r), np.nan)
@@ -188,16 +196,13 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
         for node, result in evaluation.nodes.items():
             if result.batch_fallback and node not in fallbacks:
                 fallbacks[node] = (task.start + row, result.batch_fallback)
-        for col, verdict in enumerate(judge(ready.model, evaluation, chains=False)):
-            statuses[row, col] = _CODE[verdict.status]
-            if verdict.value is not None:
-                values[row, col] = verdict.value
-            if verdict.margin is not None:
-                margins[row, col] = verdict.margin
+        verdicts = judge(ready.model, evaluation, chains=False)
+        statuses[row], values[row], margins[row] = verdict_row(verdicts)
+        for verdict in verdicts:
             if verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and verdict.id not in messages:
                 messages[verdict.id] = (task.start + row, verdict.message)
     return BatchResult(task.start, statuses, values, margins, messages, fallbacks)
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache", "evaluate_batch",
-           "nominal", "nominal_overrides", "prepared", "warm"]
+           "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]

@@ -18,19 +18,18 @@ import numpy as np
 import pytest
 
 from mrdamper.robust.batch import (
-    STATUS_CODES,
     BatchResult,
     BatchTask,
-    Prepared,
     SampleCache,
     evaluate_batch,
     nominal,
     nominal_overrides,
     prepared,
+    verdict_row,
 )
 from mrdamper.robust.document import load_study, study_path
 from mrdamper.robust.study import draw_inputs
-from mrdamper.sysml.evaluator import Evaluation, Evaluator
+from mrdamper.sysml.evaluator import Evaluator
 from mrdamper.verify.verdicts import judge
 
 SAMPLES = 4
@@ -65,15 +64,6 @@ def together(task: BatchTask) -> BatchResult:
     return evaluate_batch(task)
 
 
-def _rows(ready: Prepared, evaluation: Evaluation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Status codes, values and margins of one plain evaluation's verdicts, as a batch row has them."""
-    verdicts = judge(ready.model, evaluation, chains=False)
-    statuses = np.array([STATUS_CODES.index(v.status) for v in verdicts], dtype=np.int8)
-    values = np.array([np.nan if v.value is None else v.value for v in verdicts])
-    margins = np.array([np.nan if v.margin is None else v.margin for v in verdicts])
-    return statuses, values, margins
-
-
 @pytest.mark.slow
 def test_a_sample_gets_the_same_bits_in_any_batch(task: BatchTask, together: BatchResult):
     requirements = len(nominal(None, None).requirement_ids)
@@ -92,7 +82,7 @@ def test_a_batch_gives_every_sample_the_verdicts_of_a_plain_evaluation(task: Bat
         sample = {p: float(v) for p, v in zip(task.paths, row, strict=True)}
         evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
         evaluation = evaluator.evaluate(ready.model, sample)
-        statuses, values, margins = _rows(ready, evaluation)
+        statuses, values, margins = verdict_row(judge(ready.model, evaluation, chains=False))
         np.testing.assert_array_equal(together.statuses[i], statuses)
         np.testing.assert_allclose(together.values[i], values, rtol=REL, atol=1e-12, equal_nan=True)
         np.testing.assert_allclose(together.margins[i], margins, rtol=REL, atol=1e-9, equal_nan=True)
