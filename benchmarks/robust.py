@@ -7,11 +7,14 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
    with the study's held usages (the PID design, the skyhook band), against the target (within
    3 x the warm evaluation divided by the number of requirements), and the share of a sample
    the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
-   currents of one geometry), in one batch and in a loop of one evaluation per sample;
+   currents of one geometry), in one batch and in a loop of one evaluation per sample; where a
+   sample's time goes, block by block; and the time of the compiled quarter-car RK4 loops alone,
+   per sample (the floor no batching of the rest can go below) against the same target;
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
    and the nominal design evaluated before the clock starts, the start-up printed apart), the
-   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7);
+   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7), with the share of the
+   wall time the workers were busy and their CPU time a sample (what the ratio is made of);
 3. the time 1,000 samples of every requirement take on 2 workers (target <= 5 min): measured
    with ``--full``, otherwise projected from the 2-worker throughput.
 
@@ -21,6 +24,8 @@ The machine is shared: read the shares and ratios, and best-of-K, rather than ab
 from __future__ import annotations
 
 import argparse
+import collections
+import os
 import time
 
 import numpy as np
@@ -89,6 +94,7 @@ def per_sample_cost(count: int) -> None:
           f"{1e3 * target_s:.0f} ms; the study's sample: {1e3 * sample_s:.0f} ms, "
           f"{'met' if sample_s <= target_s else 'not met'} ({sample_s / target_s:.1f} x the target)")
     fem_share(study, inputs)
+    kernel_floor(study, inputs, target_s)
 
 
 def fem_share(study: Study, inputs: np.ndarray) -> None:
@@ -112,6 +118,42 @@ def fem_share(study: Study, inputs: np.ndarray) -> None:
         fem_s = sum(e.nodes[i].seconds for e in evaluations for i in fem if e.nodes[i].computed) / len(samples)
         print(f"{how}: {1e3 * total_s:.0f} ms a sample, of which the FEM cross-check ({len(fem)} currents of "
               f"one geometry, {', '.join(sorted(fem))}) {1e3 * fem_s:.0f} ms = {100 * fem_s / total_s:.0f} %")
+        if how == "one batch":
+            by_block: collections.Counter[str] = collections.Counter()
+            for evaluation in evaluations:
+                for node, result in evaluation.nodes.items():
+                    if result.computed:
+                        by_block[ready.model.element(node).type] += result.seconds / len(samples)
+            print("  by block (ms a sample): " + ", ".join(f"{block} {1e3 * seconds:.1f}"
+                                                          for block, seconds in by_block.most_common(8)))
+
+
+def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
+    """The compiled quarter-car RK4 loops' own time in one batch of the study (timed around each
+    call of :func:`mrdamper.solvers.integrators.batch`, every simulation's kernel), per sample,
+    against the per-sample target: a floor that batching the rest of the evaluation cannot lower."""
+    from mrdamper.solvers import integrators  # noqa: PLC0415
+
+    kernel = integrators.batch
+    spent, steps = [0.0], [0]
+
+    def timed(*args: object) -> object:
+        started = time.perf_counter()
+        try:
+            return kernel(*args)
+        finally:
+            spent[0] += time.perf_counter() - started
+            steps[0] += args[0].shape[0] * args[7].shape[2]  # type: ignore[attr-defined] # variants x steps
+
+    integrators.batch = timed
+    try:
+        evaluate_batch(BatchTask(None, None, study.paths, study.held, inputs, 0))
+    finally:
+        integrators.batch = kernel
+    count = inputs.shape[0]
+    print(f"the compiled quarter-car RK4 loops alone: {steps[0] / count:,.0f} steps a sample in "
+          f"{1e3 * spent[0] / count:.0f} ms ({1e9 * spent[0] / steps[0]:.0f} ns a step) = "
+          f"{spent[0] / count / target_s:.1f} x the per-sample target by themselves")
 
 
 def throughput(workers: int, count: int, repeat: int = 1) -> float:
@@ -125,16 +167,25 @@ def throughput(workers: int, count: int, repeat: int = 1) -> float:
     with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
         client.run(warm, None, None, study.paths, study.held)
         ready = time.perf_counter()
+        pids = list(client.run(os.getpid).values())
         runs = []
         for _ in range(repeat):
-            begun = time.perf_counter()
+            cpu_before, begun = _cpu_seconds(pids), time.perf_counter()
             run_batches(tasks, scheduler=cluster.scheduler_address)
-            runs.append(time.perf_counter() - begun)
-    seconds = min(runs)
+            runs.append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before))
+    seconds, cpu = min(runs)
     print(f"{workers} worker(s): {count} samples in {seconds:.1f} s = {count / seconds:.3f} samples/s, best of "
-          f"{repeat} ({', '.join(f'{count / r:.3f}' for r in runs)}) (start-up and nominal evaluation "
-          f"{ready - started:.1f} s)")
+          f"{repeat} ({', '.join(f'{count / r:.3f}' for r, _ in runs)}) (start-up and nominal evaluation "
+          f"{ready - started:.1f} s); in the best run the workers were busy {100 * cpu / seconds / workers:.0f} % "
+          f"of the wall time, {1e3 * cpu / count:.0f} ms of CPU a sample")
     return count / seconds
+
+
+def _cpu_seconds(pids: list[int]) -> float:
+    """User and system CPU seconds the processes ``pids`` have used so far."""
+    import psutil  # noqa: PLC0415 - a dependency of distributed
+
+    return sum(sum(psutil.Process(pid).cpu_times()[:2]) for pid in pids)
 
 
 def main() -> None:

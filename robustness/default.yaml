@@ -11,7 +11,7 @@ plan:
   method: latin-hypercube   # monte-carlo | latin-hypercube | sobol (Sobol' indices; --plan sobol)
   samples: 400              # 400 passing samples put the 95 % Wilson lower bound above 0.99
   seed: 20240613
-  batch: 8                  # samples per Dask task (the FEM of a batch starts from its first sample)
+  batch: 8                  # samples per Dask task (a sample's results do not depend on its batch)
 inputs:
   # --- machining (ISO 286 for the fit that makes the valve gap, ISO 2768-1 class m elsewhere) ---
   MRDamper.Geometry.Piston.radius:
