@@ -344,7 +344,7 @@ def generate() -> str:
         "",
         "## Saturation-aware optimization (the `optimized` variant)",
         "",
-        f"Problem: (4.33) as above subject to (4.34), with (4.6)-(4.7) read as damping ratios c / c_crit of the",
+        "Problem: (4.33) as above subject to (4.34), with (4.6)-(4.7) read as damping ratios c / c_crit of the",
         f"corner: the off-state force in {aware.min_off_state_force_n:.0f}-{aware.max_off_state_force_n:.0f} N (zeta 0.25 and the 5 % tolerance) and the",
         f"on-state force >= {aware.min_on_state_force_n:.0f} N (zeta 0.65), F_t = {aware.target_force_n:.0f} N, D_t = {aware.target_dynamic_range:.3f}; plus no steel",
         "link above 1.5 T at 2 A, the on-state force, B_gap and steel densities from the nonlinear",
