@@ -3,7 +3,8 @@
 Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--repeat K] [--full]``:
 
 1. the cost of one sample of a batch against one warm deterministic evaluation (numba kernels
-   compiled, no cached result) of every requirement, in this process, with nothing held and
+   compiled, no cached result) of every requirement, in this process on one numba thread (as a
+   study's worker runs), with nothing held and
    with the study's held usages (the PID design, the skyhook band), against the target (within
    3 x the warm evaluation divided by the number of requirements), and the share of a sample
    the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
@@ -13,8 +14,9 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
    and the nominal design evaluated before the clock starts, the start-up printed apart), the
-   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7), with the share of the
-   wall time the workers were busy and their CPU time a sample (what the ratio is made of);
+   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7), with the workers' CPU
+   time as a share of their cores' wall time and their CPU time a sample (what the ratio is made
+   of);
 3. the time 1,000 samples of every requirement take on 2 workers (target <= 5 min): measured
    with ``--full``, otherwise projected from the 2-worker throughput.
 
@@ -28,11 +30,11 @@ import collections
 import os
 import time
 
-import numpy as np
-
 from mrdamper import cli
 
 cli.limit_blas_threads()  # as the command line does, before numpy loads
+
+import numpy as np  # noqa: E402
 
 from mrdamper.robust.batch import (  # noqa: E402
     BatchTask,
@@ -67,7 +69,12 @@ def _samples(count: int) -> tuple[Study, np.ndarray]:
 
 
 def per_sample_cost(count: int) -> None:
-    """Item 1: one sample (of one batch of ``count``) against one warm evaluation of every requirement."""
+    """Item 1: one sample (of one batch of ``count``) against one warm evaluation of every requirement,
+    both on one numba thread, as a worker of the study runs (``prange`` would otherwise spread a
+    batch's open-loop runs over the cores and the floor would count wall time, not a core's)."""
+    import numba  # noqa: PLC0415 - loaded by the model anyway
+
+    numba.set_num_threads(1)
     started = time.perf_counter()
     base = nominal(None, None)
     print(f"load + nominal evaluation: {time.perf_counter() - started:.1f} s "
@@ -135,15 +142,16 @@ def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
     from mrdamper.solvers import integrators  # noqa: PLC0415
 
     kernel = integrators.batch
-    spent, steps = [0.0], [0]
+    spent, steps, calls = [0.0], [0], [0]
 
-    def timed(*args: object) -> object:
+    def timed(*args: object, **kwargs: object) -> object:
         started = time.perf_counter()
         try:
-            return kernel(*args)
+            return kernel(*args, **kwargs)
         finally:
             spent[0] += time.perf_counter() - started
             steps[0] += args[0].shape[0] * args[7].shape[2]  # type: ignore[attr-defined] # variants x steps
+            calls[0] += 1
 
     integrators.batch = timed
     try:
@@ -151,8 +159,11 @@ def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
     finally:
         integrators.batch = kernel
     count = inputs.shape[0]
-    print(f"the compiled quarter-car RK4 loops alone: {steps[0] / count:,.0f} steps a sample in "
-          f"{1e3 * spent[0] / count:.0f} ms ({1e9 * spent[0] / steps[0]:.0f} ns a step) = "
+    if not steps[0]:
+        print("the compiled quarter-car RK4 loops: not called (every simulation ran another way)")
+        return
+    print(f"the compiled quarter-car RK4 loops alone: {calls[0] / count:.1f} kernel calls and {steps[0] / count:,.0f} "
+          f"steps a sample in {1e3 * spent[0] / count:.0f} ms ({1e9 * spent[0] / steps[0]:.0f} ns a step) = "
           f"{spent[0] / count / target_s:.1f} x the per-sample target by themselves")
 
 
@@ -176,16 +187,20 @@ def throughput(workers: int, count: int, repeat: int = 1) -> float:
     seconds, cpu = min(runs)
     print(f"{workers} worker(s): {count} samples in {seconds:.1f} s = {count / seconds:.3f} samples/s, best of "
           f"{repeat} ({', '.join(f'{count / r:.3f}' for r, _ in runs)}) (start-up and nominal evaluation "
-          f"{ready - started:.1f} s); in the best run the workers were busy {100 * cpu / seconds / workers:.0f} % "
-          f"of the wall time, {1e3 * cpu / count:.0f} ms of CPU a sample")
+          f"{ready - started:.1f} s); in the best run the workers' CPU time was {100 * cpu / seconds / workers:.0f} % "
+          f"of their cores' wall time (all their threads), {1e3 * cpu / count:.0f} ms a sample")
     return count / seconds
 
 
 def _cpu_seconds(pids: list[int]) -> float:
-    """User and system CPU seconds the processes ``pids`` have used so far."""
+    """User and system CPU seconds the processes ``pids`` (all their threads) have used so far;
+    NaN when one of them has gone (a worker restarted)."""
     import psutil  # noqa: PLC0415 - a dependency of distributed
 
-    return sum(sum(psutil.Process(pid).cpu_times()[:2]) for pid in pids)
+    try:
+        return sum(sum(psutil.Process(pid).cpu_times()[:2]) for pid in pids)
+    except psutil.NoSuchProcess:
+        return float("nan")
 
 
 def main() -> None:

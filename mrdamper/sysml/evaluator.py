@@ -64,7 +64,7 @@ class NodeResult:
     inputs: list[InputRecord] = field(default_factory=list)
     outputs: dict[str, float] = field(default_factory=dict)
     series: dict[str, np.ndarray] = field(default_factory=dict)
-    seconds: float = 0.0
+    seconds: float = 0.0  # charged to this evaluation: samples of a batch that share one computation split it
     cached: bool = False  # served by the cache
     computed: bool = False  # its function ran in this evaluation
     message: str = ""
@@ -242,10 +242,11 @@ class Evaluator:
                 pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
         computed, fallback = self._compute(block, [(key, group[0][1]) for key, group in pending.items()], reference)
         for key, raw, seconds, batched in computed:
+            share = seconds / len(pending[key])  # equal inputs: computed once, its time split among them
             for k, inputs, prepared in pending[key]:
                 # a batch function's result may depend on the batch (a solver started from its first
                 # sample, without a reference), so a shared cache never serves it to another evaluation
-                results[k] = self._finish(node_id, block, key, inputs, raw, seconds + prepared, cache=not batched)
+                results[k] = self._finish(node_id, block, key, inputs, raw, share + prepared, cache=not batched)
                 results[k].batch_fallback = fallback  # type: ignore[union-attr]
         return results  # type: ignore[return-value]
 

@@ -168,3 +168,35 @@ def test_a_batch_function_with_a_reference_that_raises_runs_its_samples_one_by_o
     alone = Evaluator().evaluate_batch(model, SAMPLES[1:2], reference=nominal)
     assert alone[0].values["U.y"].value == 9.0 and batch.references == [{"x": 5.0}]
     assert alone[0].nodes["U"].batch_fallback == "RuntimeError: the whole batch fails"
+
+
+class _Clock:
+    """A stand-in for ``time.perf_counter`` that only the constraint function advances (1 s a call)."""
+
+    def __init__(self) -> None:
+        self.now = 0.0
+
+    def perf_counter(self) -> float:
+        return self.now
+
+
+def test_samples_with_equal_inputs_split_the_one_computation_time(monkeypatch: pytest.MonkeyPatch):
+    import mrdamper.sysml.evaluator as evaluator_module  # noqa: PLC0415
+
+    clock = _Clock()
+    monkeypatch.setattr(evaluator_module, "time", clock)
+
+    def timed_square(x: float) -> dict[str, float]:
+        clock.now += 1.0
+        return _square(x)
+
+    model = assemble("t", [
+        Block(id="B", values=[ValueProperty(name="x", unit="m", default=2.0)]),
+        ConstraintBlock(id="C", function=timed_square, parameters=[Parameter(name="x", unit="m"),
+                                                                   Parameter(name="y", direction="out", unit="m")]),
+        ConstraintUsage(id="U", type="C", bindings=[Binding(parameter="x", value="B.x")]),
+    ])[0]
+    evaluations = Evaluator().evaluate_batch(model, [{"B.x": 1.0}, {"B.x": 3.0}, {"B.x": 1.0}, {"B.x": 1.0}])
+    assert clock.now == 2.0  # x = 1 computed once for its three samples, x = 3 once
+    assert [e.nodes["U"].seconds for e in evaluations] == pytest.approx([1 / 3, 1.0, 1 / 3, 1 / 3])
+    assert sum(e.nodes["U"].seconds for e in evaluations) == pytest.approx(clock.now)
