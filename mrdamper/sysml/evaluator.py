@@ -277,13 +277,13 @@ class Evaluator:
         function did not ("" when it did, was not tried, or failed because a sample fails alone
         too). A batch that fails as a whole runs sample by sample, so that an error is charged to
         the sample that causes it."""
-        calls = [{i.parameter: i.value for i in inputs} for _, inputs in work]
+        calls = [_call(inputs) for _, inputs in work]
         fallback = ""
         batch = block.batch_function
-        referenced = batch is not None and reference is not None and _takes_reference(batch)
-        if batch is not None and (len(work) > 1 or (referenced and len(work) == 1)):
+        takes_reference = batch is not None and bool(work) and _takes_reference(batch)  # read once
+        if batch is not None and (len(work) > 1 or (takes_reference and reference is not None and len(work) == 1)):
             started = time.perf_counter()
-            raws, fallback = _batch_call(block, calls, reference)
+            raws, fallback = _batch_call(batch, calls, reference if takes_reference else _NO_REFERENCE)
             if raws is not None:
                 share = (time.perf_counter() - started) / len(calls)
                 return [(key, raw, share, True) for (key, _), raw in zip(work, raws, strict=True)], ""
@@ -360,7 +360,12 @@ def _call_in(evaluation: Evaluation | None, node_id: str) -> dict[str, Any] | No
     result = evaluation.nodes.get(node_id)
     if result is None or result.status is not NodeStatus.OK:
         return {}
-    return {i.parameter: i.value for i in result.inputs}
+    return _call(result.inputs)
+
+
+def _call(inputs: list[InputRecord]) -> dict[str, Any]:
+    """The keyword arguments of a constraint function given these inputs."""
+    return {i.parameter: i.value for i in inputs}
 
 
 def _takes_reference(function: Callable[..., object]) -> bool:
@@ -370,17 +375,17 @@ def _takes_reference(function: Callable[..., object]) -> bool:
         return False
 
 
-def _batch_call(block: ConstraintBlock, calls: list[dict[str, Any]], reference: dict[str, Any] | None = None
+_NO_REFERENCE = object()  # for a batch function that takes no reference (None is a reference's "no evaluation")
+
+
+def _batch_call(function: Callable[..., Any], calls: list[dict[str, Any]],
+                reference: Any = _NO_REFERENCE,  # noqa: ANN401 - a call mapping, None, or the marker
                 ) -> tuple[list[Any] | None, str]:
-    """What the block's batch function returns for ``calls`` (and ``reference``, when it takes
-    one), or None and why not (it raised, or returned something other than a list of one result
-    per call)."""
-    function = block.batch_function
+    """What a batch function returns for ``calls`` (and ``reference``, the node's reference call,
+    unless :data:`_NO_REFERENCE`: for a function that takes none), or None and why not (it
+    raised, or returned something other than a list of one result per call)."""
     try:
-        if _takes_reference(function):  # type: ignore[arg-type]
-            raws = function(calls, reference=reference)  # type: ignore[misc]
-        else:
-            raws = function(calls)  # type: ignore[misc]
+        raws = function(calls) if reference is _NO_REFERENCE else function(calls, reference=reference)
     except Exception as err:  # noqa: BLE001 - the caller runs the samples one by one
         return None, f"{type(err).__name__}: {err}"
     if not isinstance(raws, list) or len(raws) != len(calls):
