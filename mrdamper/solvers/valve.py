@@ -164,11 +164,17 @@ def current_for_force(
         force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model)
         return force.total_n - force_n
 
-    if shortfall(0.0) >= 0.0:
+    ends = {0.0: shortfall(0.0), max_current_a: shortfall(max_current_a)}
+    if ends[0.0] >= 0.0:
         return 0.0
-    if shortfall(max_current_a) < 0.0:
+    if ends[max_current_a] < 0.0:
         return math.inf
-    root = optimize.brentq(shortfall, 0.0, max_current_a, xtol=0.25 * tolerance_a)
+
+    def bracketed(current_a: float) -> float:  # brentq starts at both ends: they are known
+        known = ends.get(current_a)
+        return shortfall(current_a) if known is None else known
+
+    root = optimize.brentq(bracketed, 0.0, max_current_a, xtol=0.25 * tolerance_a)
     return min(float(root) + 0.5 * tolerance_a, max_current_a)
 
 

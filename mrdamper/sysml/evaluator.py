@@ -27,15 +27,12 @@ import numpy as np
 
 from mrdamper.errors import ModelError, MrdamperError, UnitError
 from mrdamper.sysml.disk_cache import EvaluationCache, ResultCache
-from mrdamper.sysml.elements import (
-    ConstraintBlock,
-    ConstraintUsage,
-    Outcome,
-    Parameter,
-    ValueProperty,
-)
+from mrdamper.sysml.elements import ConstraintBlock, Outcome, ValueProperty
 from mrdamper.sysml.graph import SystemModel
-from mrdamper.sysml.units import constant_value, convert
+from mrdamper.sysml.node_plan import InputRecord, NodePlan, node_plan
+from mrdamper.sysml.units import convert
+
+__all__ = ["Evaluation", "Evaluator", "InputRecord", "NodeResult", "NodeStatus", "ValueRecord", "function_digest"]
 
 
 class NodeStatus(StrEnum):
@@ -43,16 +40,6 @@ class NodeStatus(StrEnum):
     OK = "ok"
     ERROR = "error"
     UNAVAILABLE = "unavailable"  # an input has no value (nothing computes it)
-
-
-@dataclass(frozen=True)
-class InputRecord:
-    """One input of a node: the value passed, its unit, and where it came from."""
-
-    parameter: str
-    value: float | str | Mapping[str, float | str]
-    unit: str | None
-    source: str  # value path (a block id for a block parameter), or "constant"
 
 
 @dataclass
@@ -154,18 +141,21 @@ class Evaluator:
             for node_id in generation:
                 if self._progress is not None:
                     self._progress(node_id, done, total)
-                for k, result in enumerate(self._evaluate_node(model, node_id, stores, _call_in(reference, node_id))):
+                plan = node_plan(model, node_id)  # read once for every sample
+                for k, result in enumerate(self._evaluate_node(plan, stores, _call_in(reference, node_id))):
                     nodes[k][node_id] = result
-                    self._store_outputs(model, result, stores[k])
+                    _store_outputs(plan, result, stores[k])
                 done += 1
         return [Evaluation(nodes=n, values=v, order=order) for n, v in zip(nodes, stores, strict=True)]
 
     def inputs(self, model: SystemModel, node_id: str, values: Mapping[str, ValueRecord]) -> list[InputRecord]:
         """What the constraint function of ``node_id`` would be called with, given ``values`` (an
         evaluation's values, perhaps changed): the converted inputs, without running it.
-        ModelError when an input has no usable value."""
-        usage, block = model.element(node_id), model.element(model.element(node_id).type)
-        inputs, failed = self._gather(model, usage, block, dict(values))  # type: ignore[arg-type]
+        ModelError when an input has no usable value or the node is not a constraint usage of a block."""
+        plan = node_plan(model, node_id)
+        if plan.error:
+            raise ModelError(plan.error, element=node_id)
+        inputs, failed = _gather(plan, values)
         if failed is not None:
             raise ModelError(failed.message, element=node_id)
         return inputs
@@ -190,53 +180,18 @@ class Evaluator:
                 values[vid] = ValueRecord(vid, prop.default, prop.unit, "default")
         return values
 
-    def _gather(self, model: SystemModel, usage: ConstraintUsage, block: ConstraintBlock,
-                values: dict[str, ValueRecord]) -> tuple[list[InputRecord], NodeResult | None]:
-        inputs: list[InputRecord] = []
-        for param in block.inputs:
-            binding = usage.binding(param.name)
-            if binding is None:
-                inputs.append(_constant_input(usage, param))
-                continue
-            paths = model.values(binding.value) if param.block else [binding.value]
-            for path in paths:
-                record = values.get(path)
-                if record is None:
-                    return inputs, NodeResult(usage.id, NodeStatus.UNAVAILABLE,
-                                              message=f"input {param.name} <- {path} has no value")
-                if record.status is not NodeStatus.OK or record.value is None:
-                    return inputs, NodeResult(usage.id, record.status, message=f"input {param.name} <- "
-                                              f"{path}: {record.message}",
-                                              cause=record.source if record.source not in ("default", "override")
-                                              else None)
-            if param.block:
-                record_values = {p.rpartition(".")[2]: values[p].value for p in paths}
-                inputs.append(InputRecord(param.name, record_values, None, binding.value))  # type: ignore[arg-type]
-            elif param.unit is None or isinstance(values[binding.value].value, str):
-                inputs.append(InputRecord(param.name, values[binding.value].value, None, binding.value))  # type: ignore[arg-type]
-            else:
-                record = values[binding.value]
-                value = convert(record.value, record.unit, param.unit or "")  # type: ignore[arg-type]
-                inputs.append(InputRecord(param.name, value, param.unit, binding.value))
-        return inputs, None
-
-    def _evaluate_node(self, model: SystemModel, node_id: str, stores: list[dict[str, ValueRecord]],
+    def _evaluate_node(self, plan: NodePlan, stores: list[dict[str, ValueRecord]],
                        reference: dict[str, Any] | None = None) -> list[NodeResult]:
         """The node's result in each store: cached, failed on its inputs, or computed
         (``reference``: the node's call in a reference evaluation, for its batch function)."""
-        usage = model.element(node_id)
-        if not isinstance(usage, ConstraintUsage) or usage.type not in model:
-            return [NodeResult(node_id, NodeStatus.ERROR, message="not a constraint usage of a known block")
-                    for _ in stores]
-        block = model.element(usage.type)
-        if not isinstance(block, ConstraintBlock):
-            return [NodeResult(node_id, NodeStatus.ERROR, message=f"{usage.type} is not a constraint block")
-                    for _ in stores]
+        node_id, usage, block = plan.node_id, plan.usage, plan.block
+        if plan.error or usage is None or block is None:
+            return [NodeResult(node_id, NodeStatus.ERROR, message=plan.error) for _ in stores]
         results: list[NodeResult | None] = []
         pending: dict[str, list[tuple[int, list[InputRecord], float]]] = {}  # key -> (sample, inputs, seconds)
         for k, values in enumerate(stores):
             started = time.perf_counter()
-            result, inputs, key = self._prepare(model, usage, block, values, started)
+            result, inputs, key = self._prepare(plan, values, started)
             results.append(result)
             if result is None:
                 pending.setdefault(key, []).append((k, inputs, time.perf_counter() - started))
@@ -250,23 +205,23 @@ class Evaluator:
                 results[k].batch_fallback = fallback  # type: ignore[union-attr]
         return results  # type: ignore[return-value]
 
-    def _prepare(self, model: SystemModel, usage: ConstraintUsage, block: ConstraintBlock,
-                 values: dict[str, ValueRecord], started: float) -> tuple[NodeResult | None, list[InputRecord], str]:
+    def _prepare(self, plan: NodePlan, values: dict[str, ValueRecord],
+                 started: float) -> tuple[NodeResult | None, list[InputRecord], str]:
         """The result of a node that needs no computing (an input failed, the cache has it) or
         None, with the node's inputs and cache key."""
         try:
-            inputs, failed = self._gather(model, usage, block, values)
+            inputs, failed = _gather(plan, values)
         except MrdamperError as err:
-            return NodeResult(usage.id, NodeStatus.ERROR, message=str(err)), [], ""
+            return NodeResult(plan.node_id, NodeStatus.ERROR, message=str(err)), [], ""
         if failed is not None:
             failed.inputs = inputs
             return failed, inputs, ""
-        key = self._key(usage.id, block, inputs)
+        key = self._key(plan.node_id, plan.block, inputs)  # type: ignore[arg-type] # a plan without error has one
         hit = self._cache.get(key)
         if hit is None:
             return None, inputs, key
         outputs, series, measures = hit
-        return NodeResult(usage.id, NodeStatus.OK, inputs, dict(outputs), dict(series),
+        return NodeResult(plan.node_id, NodeStatus.OK, inputs, dict(outputs), dict(series),
                           time.perf_counter() - started, cached=True, measures=dict(measures)), inputs, key
 
     @staticmethod
@@ -330,26 +285,6 @@ class Evaluator:
             "inputs": [[i.parameter, _canonical(i.value), i.unit] for i in inputs],
         }
         return hashlib.sha256(json.dumps(payload, sort_keys=True).encode()).hexdigest()
-
-    @staticmethod
-    def _store_outputs(model: SystemModel, result: NodeResult, values: dict[str, ValueRecord]) -> None:
-        for target, attrs in _output_targets(model, result.id):
-            if target in values and values[target].source == "override":
-                continue  # an override of a computed value replaces what its producer computes
-            param = attrs["name"]
-            prop = model.element(target)
-            unit = prop.unit if isinstance(prop, ValueProperty) else ""
-            if result.status is NodeStatus.OK and math.isnan(result.outputs[param]):
-                # one undefined output is an ERROR of the values it feeds, not of its siblings
-                values[target] = ValueRecord(target, None, unit, result.id, NodeStatus.ERROR,
-                                             f"output {param} is not a number")
-            elif result.status is NodeStatus.OK:
-                declared = _param_unit(model, result.id, param)
-                values[target] = ValueRecord(target, convert(result.outputs[param], declared, unit), unit,
-                                             result.id)
-            else:
-                origin = result.cause or result.id
-                values[target] = ValueRecord(target, None, unit, origin, result.status, result.message)
 
 
 def _call_in(evaluation: Evaluation | None, node_id: str) -> dict[str, Any] | None:
@@ -422,15 +357,6 @@ def _canonical(value: float | str | Mapping[str, float | str]) -> str:
     return repr(value)
 
 
-def _constant_input(usage: ConstraintUsage, param: Parameter) -> InputRecord:
-    raw = usage.constants[param.name]
-    try:
-        value = constant_value(raw, param.unit)
-    except UnitError as err:
-        raise UnitError(f"constant {param.name}={raw!r}: {err.message}", element=usage.id) from None
-    return InputRecord(param.name, value, param.unit, "constant")
-
-
 def _outputs(block: ConstraintBlock, raw: Any) -> tuple[dict[str, float], dict[str, np.ndarray], dict[str, str]]:
     if isinstance(raw, Outcome):
         mapping, series, measures = raw.values, dict(raw.series), dict(raw.measures)
@@ -446,13 +372,54 @@ def _outputs(block: ConstraintBlock, raw: Any) -> tuple[dict[str, float], dict[s
     return outputs, series, measures
 
 
-def _output_targets(model: SystemModel, node_id: str) -> list[tuple[str, dict]]:
-    return sorted(((v, d) for _, v, d in model.graph.out_edges(node_id, data=True)
-                   if d["kind"] == "bind"), key=lambda e: e[0])
+def _gather(plan: NodePlan, values: Mapping[str, ValueRecord]) -> tuple[list[InputRecord], NodeResult | None]:
+    """The node's inputs from ``values`` (a sample's store) by its plan, or, with the inputs read
+    so far, the result of a node an input of which has no usable value. A constant whose unit does
+    not fit raises its UnitError."""
+    inputs: list[InputRecord] = []
+    for item in plan.inputs:
+        param = item.param
+        if item.source is None:
+            if isinstance(item.constant, UnitError):
+                raise item.constant.with_traceback(None)
+            inputs.append(item.constant)  # type: ignore[arg-type] # an unbound parameter's plan holds it
+            continue
+        for path in item.paths:
+            record = values.get(path)
+            if record is None:
+                return inputs, NodeResult(plan.node_id, NodeStatus.UNAVAILABLE,
+                                          message=f"input {param.name} <- {path} has no value")
+            if record.status is not NodeStatus.OK or record.value is None:
+                return inputs, NodeResult(plan.node_id, record.status, message=f"input {param.name} <- "
+                                          f"{path}: {record.message}",
+                                          cause=record.source if record.source not in ("default", "override")
+                                          else None)
+        if param.block:
+            record_values = {p.rpartition(".")[2]: values[p].value for p in item.paths}
+            inputs.append(InputRecord(param.name, record_values, None, item.source))  # type: ignore[arg-type]
+            continue
+        record = values[item.source]
+        if param.unit is None or isinstance(record.value, str):
+            inputs.append(InputRecord(param.name, record.value, None, item.source))  # type: ignore[arg-type]
+        else:
+            inputs.append(InputRecord(param.name, convert(record.value, record.unit, param.unit or ""),  # type: ignore[arg-type]
+                                      param.unit, item.source))
+    return inputs, None
 
 
-def _param_unit(model: SystemModel, usage_id: str, name: str) -> str:
-    usage = model.element(usage_id)
-    block = model.element(usage.type)
-    param = block.parameter(name)
-    return (param.unit or "") if param else ""
+def _store_outputs(plan: NodePlan, result: NodeResult, values: dict[str, ValueRecord]) -> None:
+    """Put the node's outputs (or its failure) into the values they are bound to in ``values``."""
+    for target in plan.targets:
+        path = target.path
+        if path in values and values[path].source == "override":
+            continue  # an override of a computed value replaces what its producer computes
+        if result.status is NodeStatus.OK and math.isnan(result.outputs[target.output]):
+            # one undefined output is an ERROR of the values it feeds, not of its siblings
+            values[path] = ValueRecord(path, None, target.unit, result.id, NodeStatus.ERROR,
+                                       f"output {target.output} is not a number")
+        elif result.status is NodeStatus.OK:
+            values[path] = ValueRecord(path, convert(result.outputs[target.output], target.declared, target.unit),
+                                       target.unit, result.id)
+        else:
+            values[path] = ValueRecord(path, None, target.unit, result.cause or result.id, result.status,
+                                       result.message)

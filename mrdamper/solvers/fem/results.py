@@ -25,6 +25,7 @@ Definitions (SI):
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 from types import MappingProxyType
 
@@ -109,6 +110,10 @@ class FemResult:
                               force, the largest steel section mean and the steel peak
                               (None when not checked)
     solution                  the solved field of the base mesh
+    field_map                 the field on the grid of the whole piston (for plots)
+
+    The entry, exit and end fluxes and the field map are computed from ``solution`` when first
+    read.
     """
 
     geometry: DamperGeometry
@@ -122,9 +127,6 @@ class FemResult:
     steel_max_flux_density_t: MappingProxyType
     steel_mean_flux_density_t: MappingProxyType
     gap_flux_wb: float
-    gap_entry_flux_wb: float
-    gap_exit_flux_wb: float
-    gap_end_flux_wb: tuple[float, float]
     coil_flux_wb: float
     leakage_fraction: float
     yield_stress_pa: float
@@ -138,8 +140,32 @@ class FemResult:
     relative_residual: float
     relative_change_on_refinement: float | None
     refinement_changes: MappingProxyType | None
-    field_map: FieldMap
-    solution: FieldSolution | None = None  # the field itself (a start for a neighbouring geometry)
+    solution: FieldSolution  # the field itself (a start for a neighbouring geometry)
+
+    # What only reports and plots read is computed when first read (a robustness study's
+    # samples read none of it: 2.5 ms of a 8 ms warm-started solve).
+    @functools.cached_property
+    def gap_entry_flux_wb(self) -> float:
+        """Flux through the pole face r = R over the pole, Wb (from B_r)."""
+        return radial_flux_by_quadrature(self.solution, self.geometry.piston_radius_m, *pole_span(self.geometry))
+
+    @functools.cached_property
+    def gap_exit_flux_wb(self) -> float:
+        """Flux through the wall face r = R + g over the pole, Wb (from B_r)."""
+        wall = self.geometry.piston_radius_m + self.geometry.gap_m
+        return radial_flux_by_quadrature(self.solution, wall, *pole_span(self.geometry))
+
+    @functools.cached_property
+    def gap_end_flux_wb(self) -> tuple[float, float]:
+        """Upward flux through the gap's lower and upper end over the pole, Wb (from B_z)."""
+        wall = self.geometry.piston_radius_m + self.geometry.gap_m
+        return tuple(axial_flux_by_quadrature(self.solution, z, self.geometry.piston_radius_m, wall)  # type: ignore[return-value]
+                     for z in pole_span(self.geometry))
+
+    @functools.cached_property
+    def field_map(self) -> FieldMap:
+        """The field on the tensor grid of the whole piston, for plots."""
+        return field_map(self.solution)
 
     @property
     def steel_max_t(self) -> float:
@@ -311,7 +337,6 @@ def build_result(
     refinement check is attached by :meth:`FemResult.with_changes`."""
     profile = gap_profile(solution, geometry, fluid, fluid_material)
     z_lo, z_hi = pole_span(geometry)
-    wall = geometry.piston_radius_m + geometry.gap_m
     gap_flux = abs(_radial_flux(solution, profile.radius_m, z_lo, z_hi))
     total = coil_flux(solution, geometry)
     if leakage_fraction is None:
@@ -334,9 +359,6 @@ def build_result(
         steel_max_flux_density_t=steel_maxima(solution),
         steel_mean_flux_density_t=steel_section_means(solution, geometry),
         gap_flux_wb=gap_flux,
-        gap_entry_flux_wb=radial_flux_by_quadrature(solution, geometry.piston_radius_m, z_lo, z_hi),
-        gap_exit_flux_wb=radial_flux_by_quadrature(solution, wall, z_lo, z_hi),
-        gap_end_flux_wb=tuple(axial_flux_by_quadrature(solution, z, geometry.piston_radius_m, wall) for z in (z_lo, z_hi)),
         coil_flux_wb=total,
         leakage_fraction=float(leakage_fraction),
         yield_stress_pa=tau,
@@ -350,7 +372,6 @@ def build_result(
         relative_residual=solution.relative_residual,
         relative_change_on_refinement=None,
         refinement_changes=None,
-        field_map=field_map(solution),
         solution=solution,
     )
 
