@@ -93,7 +93,7 @@ def constant_input(usage: ConstraintUsage, param: Parameter) -> InputRecord:
     try:
         value = constant_value(raw, param.unit)
     except UnitError as err:
-        raise UnitError(f"constant {param.name}={raw!r}: {err.message}", element=usage.id) from None
+        raise UnitError(f"constant {param.name}: {err.message}", element=usage.id) from None  # the message quotes it
     return InputRecord(param.name, value, param.unit, "constant")
 
 

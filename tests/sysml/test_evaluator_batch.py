@@ -200,3 +200,21 @@ def test_samples_with_equal_inputs_split_the_one_computation_time(monkeypatch: p
     assert clock.now == 2.0  # x = 1 computed once for its three samples, x = 3 once
     assert [e.nodes["U"].seconds for e in evaluations] == pytest.approx([1 / 3, 1.0, 1 / 3, 1 / 3])
     assert sum(e.nodes["U"].seconds for e in evaluations) == pytest.approx(clock.now)
+
+
+@pytest.mark.parametrize(("constant", "expected"), [("300 mm", 0.09), ("3 s", None)], ids=["converted", "wrong-unit"])
+def test_a_constant_and_its_unit_error_reach_every_sample_of_a_batch(constant: str, expected: float | None):
+    model = assemble("t", [
+        ConstraintBlock(id="C", function=_square, parameters=[Parameter(name="x", unit="m"),
+                                                              Parameter(name="y", direction="out", unit="m")]),
+        ConstraintUsage(id="U", type="C", constants={"x": constant}),
+    ])[0]
+    evaluations = Evaluator().evaluate_batch(model, [{}, {}, {}])
+    for evaluation in evaluations:
+        result = evaluation.nodes["U"]
+        if expected is None:
+            assert result.status is NodeStatus.ERROR
+            assert result.message == "U: constant x: '3 s': cannot convert s to m ([time] vs [length])"
+        else:
+            assert result.status is NodeStatus.OK
+            assert result.outputs["y"] == pytest.approx(expected, rel=1e-15)
