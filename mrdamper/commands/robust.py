@@ -31,8 +31,9 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
 def _line(r: dict[str, Any]) -> str:
     lo, hi = r["interval"]
     target = "" if r["target"] is None else f"{r['target']:.4g} {r['target_status']}"
-    driver = r["sensitivity"]["driver"]
-    drives = "" if driver is None else f"{driver['input']} ({driver['measure']} {driver['index']:+.2f})"
+    from mrdamper.export.robust_report import describe_driver  # noqa: PLC0415 - after the study
+
+    drives = describe_driver(r["sensitivity"])
     return (f"{r['id']:<16} {r['nominal']['status']:<12} {r['p_pass']:8.4f} [{lo:.4f}, {hi:.4f}]  "
             f"{target:<16} {drives}")
 

@@ -24,7 +24,8 @@ HISTOGRAM_FOLDER = "histograms"
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
-               "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "sensitivity_on")
+               "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "driver_p",
+               "sensitivity_on")
 
 
 def _finite(data: Any) -> Any:  # noqa: ANN401 - any JSON value
@@ -49,7 +50,7 @@ def _row(r: dict[str, Any]) -> list[Any]:
     return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"],
             r["errors"], r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
-            margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"),
+            margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"), driver.get("p"),
             r["sensitivity"]["on"]]
 
 
@@ -113,6 +114,19 @@ def _tag(text: str | None, colours: dict[str, str]) -> str:
     return f'<span class="tag" style="background:{colours.get(text, "#757575")}">{escape(text)}</span>'
 
 
+def describe_driver(sensitivity: dict[str, Any]) -> str:
+    """A requirement's sensitivity (its ``sensitivity`` data) in words: the driver with its index and
+    test, or why there is none (the output does not vary; the strongest input is not significant)."""
+    strongest = sensitivity.get("strongest")
+    if strongest is None:
+        return "none (the output does not vary, or there are fewer than 3 samples)"
+    index = f"{strongest['measure']} {strongest['index']:+.2f}"
+    test = f"p {strongest['p']:.3g}" if "p" in strongest else f"ST - 95 % half-width {strongest['low']:+.2f}"
+    if sensitivity["driver"] is None:
+        return f"none at {sensitivity['level']:g} (strongest {strongest['input']}, {index}, {test})"
+    return f"{strongest['input']} ({index}, {test})"
+
+
 def _num(value: Any) -> str:  # noqa: ANN401
     return f'<td class="num">{escape(format_number(value))}</td>'
 
@@ -120,10 +134,10 @@ def _num(value: Any) -> str:  # noqa: ANN401
 def _requirement_row(r: dict[str, Any]) -> str:
     value = r["value_quantiles"] or {}
     margin = r["margin_quantiles"] or {}
-    driver = r["sensitivity"]["driver"]
     lo, hi = r["interval"]
-    drives = "—" if driver is None else (f"{escape(driver['input'])} ({driver['measure']} = "
-                                          f"{format_number(driver['index'])}, on {r['sensitivity']['on']})")
+    sensitivity = r["sensitivity"]
+    drives = escape(describe_driver(sensitivity)) + ("" if sensitivity.get("strongest") is None
+                                                      else f", on the {escape(sensitivity['on'])}")
     return (f'<tr><td><a href="#{escape(r["id"])}">{escape(r["id"])}</a></td><td>{escape(r["name"])}</td>'
             f'<td>{escape(r["level"])}</td>'
             f'<td>{_tag(r["nominal"]["status"], COLOURS)}</td>{_num(r["p_pass"])}'
@@ -234,5 +248,5 @@ def write_report(data: dict[str, Any], out: Path) -> list[Path]:
     return written
 
 
-__all__ = ["CSV_COLUMNS", "histogram_path", "render_csv", "render_html", "render_histogram", "render_json",
-           "write_report"]
+__all__ = ["CSV_COLUMNS", "describe_driver", "histogram_path", "render_csv", "render_html", "render_histogram",
+           "render_json", "write_report"]

@@ -8,7 +8,12 @@ and the input that drives a requirement (Sobol' indices or rank correlation).
 - Sobol' first-order S1 and total ST indices by SALib (``SALib.analyze.sobol``: Saltelli 2010
   for S1, Jansen 1999 for ST, bootstrap confidence intervals) on a ``sobol`` plan.
 - Spearman rank correlation of each input with the output on the other plans: it measures a
-  monotone influence and says nothing of interactions.
+  monotone influence and says nothing of interactions. Whether the strongest of them is more
+  than chance is one permutation test of the largest |rho| over all the inputs (the maximum
+  statistic of Westfall and Young 1993): reorder the output at random, which leaves it tied to
+  no input, and count how often the largest |rho| of a reordering reaches the data's. It
+  assumes nothing of the distributions, holds with ties and at any sample count, and the
+  choice of the strongest among d inputs is inside the test, not a multiple comparison.
 """
 
 from __future__ import annotations
@@ -25,6 +30,9 @@ from mrdamper.solvers._checks import count, in_range
 #: Two-sided 95 % normal quantile, Phi^-1(0.975).
 Z95 = float(stats.norm.ppf(0.975))
 QUANTILES: tuple[float, ...] = (0.05, 0.5, 0.95)
+#: Random reorderings of the output in the permutation test of the strongest rank correlation.
+PERMUTATIONS = 999
+_PERMUTATION_CHUNK = 64  # reorderings at a time (memory: chunk x samples floats)
 
 
 def wilson_interval(passes: int, samples: int, z: float = Z95) -> tuple[float, float]:
@@ -78,6 +86,37 @@ def rank_correlations(inputs: np.ndarray, output: np.ndarray) -> list[float]:
     return [float(stats.spearmanr(inputs[:, i], output).statistic) for i in range(inputs.shape[1])]
 
 
+def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: int,
+                                 permutations: int = PERMUTATIONS) -> float:
+    """The permutation p-value of the largest |Spearman rho| of any input column with the output,
+    against "the output depends on no input": (1 + the reorderings whose largest |rho| reaches the
+    data's) / (1 + ``permutations``), the output reordered at random (generator seeded with
+    ``seed``, so every scheduler gets the same p). 1 when the output does not vary."""
+    if inputs.shape[0] != output.shape[0] or output.shape[0] < 3:
+        raise ParameterError("needs one output per sample and at least 3 samples", element="output")
+    if not varies(output):
+        return 1.0
+    ranks = _centred_ranks(np.asarray(inputs, float))
+    target = _centred_ranks(np.asarray(output, float)[:, None])[:, 0]
+    observed = float(np.max(np.abs(target @ ranks)))
+    rng = np.random.default_rng(seed)
+    reached = 0
+    for start in range(0, count("permutations", permutations), _PERMUTATION_CHUNK):
+        size = min(_PERMUTATION_CHUNK, permutations - start)
+        shuffled = target[rng.permuted(np.tile(np.arange(target.size), (size, 1)), axis=1)]
+        reached += int(np.count_nonzero(np.max(np.abs(shuffled @ ranks), axis=1) >= observed * (1.0 - 1e-12)))
+    return (1 + reached) / (1 + permutations)
+
+
+def _centred_ranks(columns: np.ndarray) -> np.ndarray:
+    """Each column's average ranks, centred and scaled to unit length (a constant column is 0),
+    so that the product of two such columns is their Spearman rho."""
+    ranks = stats.rankdata(columns, axis=0)
+    ranks -= ranks.mean(axis=0)
+    length = np.sqrt(np.sum(ranks * ranks, axis=0))
+    return np.divide(ranks, length, out=np.zeros_like(ranks), where=length > 0.0)
+
+
 def sobol_indices(output: np.ndarray, dims: int, seed: int) -> dict[str, list[float]]:
     """First-order and total Sobol' indices (``S1``, ``ST``) with their 95 % bootstrap half-widths
     (``S1_conf``, ``ST_conf``) of an output over a Saltelli design of ``dims`` inputs, rows in the
@@ -92,5 +131,5 @@ def sobol_indices(output: np.ndarray, dims: int, seed: int) -> dict[str, list[fl
     return {key: [float(v) for v in found[key]] for key in ("S1", "S1_conf", "ST", "ST_conf")}
 
 
-__all__ = ["QUANTILES", "Z95", "histogram", "quantiles", "rank_correlations", "sobol_indices", "varies",
-           "wilson_interval"]
+__all__ = ["PERMUTATIONS", "QUANTILES", "Z95", "histogram", "quantiles", "rank_correlations", "sobol_indices",
+           "strongest_rank_correlation_p", "varies", "wilson_interval"]

@@ -1,12 +1,15 @@
 """The estimators against known answers: Wilson intervals from Newcombe's table, quantiles of a
-known sample, rank correlations of a monotone function, Sobol' indices of a linear function."""
+known sample, rank correlations of a monotone function and the permutation test of the strongest
+against full enumeration, Sobol' indices of a linear function."""
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import numpy as np
 import pytest
+from scipy import stats
 
 from mrdamper.errors import ParameterError
 from mrdamper.robust import estimators, sampling
@@ -56,6 +59,38 @@ def test_rank_correlation_finds_the_input_a_monotone_output_follows() -> None:
     rho = estimators.rank_correlations(inputs, np.exp(4 * inputs[:, 1]))
     assert rho[1] == pytest.approx(1.0)
     assert max(abs(rho[0]), abs(rho[2])) < 0.2
+
+
+def test_the_strongest_rank_correlation_test_agrees_with_full_enumeration() -> None:
+    # n = 6, two inputs (one with ties): the exact p of the largest |rho| over all 720 orderings
+    rng = np.random.default_rng(11)
+    inputs = np.column_stack([rng.random(6), [1.0, 1.0, 2.0, 3.0, 3.0, 4.0]])
+    output = inputs[:, 0] + 0.3 * rng.random(6)
+
+    def strongest(y: np.ndarray) -> float:
+        return max(abs(stats.spearmanr(inputs[:, i], y).statistic) for i in range(2))
+
+    observed = strongest(output)
+    exact = np.mean([strongest(output[list(order)]) >= observed - 1e-12 for order in itertools.permutations(range(6))])
+    found = estimators.strongest_rank_correlation_p(inputs, output, seed=1, permutations=9999)
+    assert found == pytest.approx(exact, abs=3 * math.sqrt(exact * (1 - exact) / 9999) + 1e-4)
+
+
+def test_the_strongest_rank_correlation_is_significant_at_its_level_under_no_dependence() -> None:
+    rng = np.random.default_rng(5)
+    found = [estimators.strongest_rank_correlation_p(rng.random((30, 5)), rng.random(30), seed=k, permutations=199)
+             for k in range(300)]
+    assert 3 <= sum(p < 0.05 for p in found) <= 27  # 5 % of 300 = 15, +/- 3 binomial sigma
+
+
+def test_a_perfect_rank_correlation_of_four_samples_is_not_significant() -> None:
+    inputs = np.array([[0.1, 0.7, 0.2], [0.4, 0.1, 0.9], [0.6, 0.5, 0.4], [0.9, 0.3, 0.6]])
+    output = 2.0 * inputs[:, 0]  # rho = 1 with the first input: 2 of 24 orderings reach it alone
+    assert estimators.rank_correlations(inputs, output)[0] == pytest.approx(1.0)
+    assert estimators.strongest_rank_correlation_p(inputs, output, seed=0) > 0.05
+    many = np.random.default_rng(2).random((60, 4))
+    assert estimators.strongest_rank_correlation_p(many, many[:, 2] ** 3, seed=0) == pytest.approx(1 / 1000)
+    assert estimators.strongest_rank_correlation_p(many, np.ones(60), seed=0) == 1.0
 
 
 def test_sobol_indices_of_a_linear_function_are_its_variance_shares() -> None:

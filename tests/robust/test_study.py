@@ -41,6 +41,25 @@ def test_linear_requirement_of_a_normal_input_has_its_exact_probability(linear_p
     assert (line["target_status"], weight["target_status"]) == ("met", "missed")
 
 
+def test_a_handful_of_samples_names_no_driver_and_the_reports_say_why(linear_project: Path, tmp_path: Path,
+                                                                        capsys: pytest.CaptureFixture) -> None:
+    # the margin 38 N - F = 33 N - 3 x falls with x exactly (rho = -1 on any sample), but 4 samples
+    # cannot tell that from chance
+    few = summary.build(run_study(linear_project, samples=4, scheduler="serial"))
+    line = _row(few, "REQ-L-001")["sensitivity"]
+    assert line["driver"] is None and line["strongest"]["input"] == "Part.x"
+    assert line["strongest"]["index"] == pytest.approx(-1.0) and line["strongest"]["p"] > 0.05
+    many = _row(summary.build(run_study(linear_project, samples=60, scheduler="serial")), "REQ-L-001")["sensitivity"]
+    assert many["driver"] == many["strongest"] and many["driver"]["p"] == pytest.approx(1 / 1000)
+    out = tmp_path / "robust"
+    main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "4", "--out", str(out)])
+    printed = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("REQ-L-001"))
+    assert "none at 0.05 (strongest Part.x, rho -1.00, p " in printed
+    header = (out / "robustness.csv").read_text().splitlines()[0]
+    assert "driver_p" in header.split(",")
+    assert "none at 0.05 (strongest Part.x" in (out / "robustness.html").read_text()
+
+
 def test_a_computed_value_is_cut_from_its_producer_so_the_sample_sets_it(linear_project: Path) -> None:
     base = nominal(str(linear_project.resolve()), None)
     model = base.project.model
