@@ -177,6 +177,8 @@ def test_a_sobol_plan_reports_sobol_indices(linear_project: Path) -> None:
     assert line["sensitivity"]["on"] == "margin"  # every margin is finite
     assert indices["Part.x"]["ST"] == pytest.approx(1.0, abs=0.1)  # the force depends on x alone
     assert indices["Part.k"]["ST"] == pytest.approx(0.0, abs=0.05)
+    driver = line["sensitivity"]["driver"]  # its interval lies above 0
+    assert driver == line["sensitivity"]["strongest"] and driver["input"] == "Part.x" and driver["low"] > 0.5
 
 
 def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(
