@@ -10,7 +10,8 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
    the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
    currents of one geometry), in one batch and in a loop of one evaluation per sample; where a
    sample's time goes, block by block; and the time of the compiled quarter-car RK4 loops alone,
-   per sample (the floor no batching of the rest can go below) against the same target;
+   per sample (the floor no batching of the rest can go below) against the same target, and by
+   damper model and controller;
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
    and the nominal design evaluated before the clock starts, the start-up printed apart), the
@@ -138,20 +139,25 @@ def fem_share(study: Study, inputs: np.ndarray) -> None:
 def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
     """The compiled quarter-car RK4 loops' own time in one batch of the study (timed around each
     call of :func:`mrdamper.solvers.integrators.batch`, every simulation's kernel), per sample,
-    against the per-sample target: a floor that batching the rest of the evaluation cannot lower."""
+    against the per-sample target: a floor that batching the rest of the evaluation cannot lower;
+    and the same by damper model and controller (the designed damper's ``tanh`` and the stages'
+    chain of divisions are where a step's time goes)."""
     from mrdamper.solvers import integrators  # noqa: PLC0415
+    from mrdamper.solvers.dampers import DAMPER_KINDS  # noqa: PLC0415
 
     kernel = integrators.batch
-    spent, steps, calls = [0.0], [0], [0]
+    by_kind: collections.defaultdict[tuple[int, int, int], list[float]] = collections.defaultdict(lambda: [0, 0, 0.0])
 
     def timed(*args: object, **kwargs: object) -> object:
         started = time.perf_counter()
         try:
             return kernel(*args, **kwargs)
         finally:
-            spent[0] += time.perf_counter() - started
-            steps[0] += args[0].shape[0] * args[7].shape[2]  # type: ignore[attr-defined] # variants x steps
-            calls[0] += 1
+            variants, steps = args[0].shape[0], args[7].shape[2]  # type: ignore[attr-defined]
+            entry = by_kind[(int(args[2]), int(args[4]), variants)]  # type: ignore[call-overload] # kind, controller
+            entry[0] += 1
+            entry[1] += variants * steps
+            entry[2] += time.perf_counter() - started
 
     integrators.batch = timed
     try:
@@ -159,12 +165,19 @@ def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
     finally:
         integrators.batch = kernel
     count = inputs.shape[0]
-    if not steps[0]:
+    calls, steps, spent = (sum(e[i] for e in by_kind.values()) for i in range(3))
+    if not steps:
         print("the compiled quarter-car RK4 loops: not called (every simulation ran another way)")
         return
-    print(f"the compiled quarter-car RK4 loops alone: {calls[0] / count:.1f} kernel calls and {steps[0] / count:,.0f} "
-          f"steps a sample in {1e3 * spent[0] / count:.0f} ms ({1e9 * spent[0] / steps[0]:.0f} ns a step) = "
-          f"{spent[0] / count / target_s:.1f} x the per-sample target by themselves")
+    print(f"the compiled quarter-car RK4 loops alone: {calls / count:.1f} kernel calls and {steps / count:,.0f} "
+          f"steps a sample in {1e3 * spent / count:.0f} ms ({1e9 * spent / steps:.0f} ns a step) = "
+          f"{spent / count / target_s:.1f} x the per-sample target by themselves")
+    kinds = {cls.kind: name for name, cls in DAMPER_KINDS.items()}
+    controllers = {code: name for name, code in integrators.CONTROLLER_CODES.items()}
+    for (kind, controller, variants), (n, k_steps, seconds) in sorted(by_kind.items(), key=lambda e: -e[1][2]):
+        print(f"  {kinds.get(kind, kind)} damper, controller {controllers[controller]}, {variants} variant(s) a call: "
+              f"{k_steps / count:,.0f} steps a sample in {1e3 * seconds / count:.1f} ms "
+              f"({1e9 * seconds / k_steps:.0f} ns a step, {n / count:.1f} calls)")
 
 
 def throughput(workers: int, count: int, repeat: int = 1) -> float:
