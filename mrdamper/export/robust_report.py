@@ -24,8 +24,8 @@ HISTOGRAM_FOLDER = "histograms"
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
-               "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "driver_p",
-               "sensitivity_on")
+               "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "strongest",
+               "strongest_index", "strongest_p", "strongest_low", "sensitivity_on")
 
 
 def _finite(data: Any) -> Any:  # noqa: ANN401 - any JSON value
@@ -46,12 +46,12 @@ def render_json(data: dict[str, Any]) -> str:
 
 def _row(r: dict[str, Any]) -> list[Any]:
     value, margin = r["value_quantiles"] or {}, r["margin_quantiles"] or {}
-    driver = r["sensitivity"]["driver"] or {}
+    driver, strongest = r["sensitivity"]["driver"] or {}, r["sensitivity"].get("strongest") or {}
     return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"],
             r["errors"], r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
-            margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"), driver.get("p"),
-            r["sensitivity"]["on"]]
+            margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"), strongest.get("input"),
+            strongest.get("index"), strongest.get("p"), strongest.get("low"), r["sensitivity"]["on"]]
 
 
 def render_csv(data: dict[str, Any]) -> str:
@@ -116,14 +116,18 @@ def _tag(text: str | None, colours: dict[str, str]) -> str:
 
 def describe_driver(sensitivity: dict[str, Any]) -> str:
     """A requirement's sensitivity (its ``sensitivity`` data) in words: the driver with its index and
-    test, or why there is none (the output does not vary; the strongest input is not significant)."""
+    test, or why there is none (the output does not vary; the strongest input fails the rule)."""
     strongest = sensitivity.get("strongest")
     if strongest is None:
         return "none (the output does not vary, or there are fewer than 3 samples)"
     index = f"{strongest['measure']} {strongest['index']:+.2f}"
-    test = f"p {strongest['p']:.3g}" if "p" in strongest else f"ST - 95 % half-width {strongest['low']:+.2f}"
+    if "low" in strongest:  # Sobol': the total index's 95 % interval
+        test, failed = f"95 % interval from {strongest['low']:+.2f}", "its 95 % interval reaches 0"
+    else:
+        test = f"p {strongest['p']:.3g}"
+        failed = f"{test} >= {sensitivity['level']:g}"
     if sensitivity["driver"] is None:
-        return f"none at {sensitivity['level']:g} (strongest {strongest['input']}, {index}, {test})"
+        return f"none (strongest {strongest['input']}, {index}, {failed})"
     return f"{strongest['input']} ({index}, {test})"
 
 

@@ -94,6 +94,8 @@ def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: i
     ``seed``, so every scheduler gets the same p). 1 when the output does not vary."""
     if inputs.shape[0] != output.shape[0] or output.shape[0] < 3:
         raise ParameterError("needs one output per sample and at least 3 samples", element="output")
+    if count("permutations", permutations) < 1:
+        raise ParameterError("needs at least one reordering", element="permutations")
     if not varies(output):
         return 1.0
     ranks = _centred_ranks(np.asarray(inputs, float))
@@ -101,7 +103,7 @@ def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: i
     observed = float(np.max(np.abs(target @ ranks)))
     rng = np.random.default_rng(seed)
     reached = 0
-    for start in range(0, count("permutations", permutations), _PERMUTATION_CHUNK):
+    for start in range(0, permutations, _PERMUTATION_CHUNK):
         size = min(_PERMUTATION_CHUNK, permutations - start)
         shuffled = target[rng.permuted(np.tile(np.arange(target.size), (size, 1)), axis=1)]
         reached += int(np.count_nonzero(np.max(np.abs(shuffled @ ranks), axis=1) >= observed * (1.0 - 1e-12)))

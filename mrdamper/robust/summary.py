@@ -8,10 +8,11 @@ reaches it), and the input that drives the requirement most. The statistics use 
 samples (every sample, or the A and B rows of a Sobol' design); the Sobol' indices use every row.
 The sensitivity is computed on the margin when every sample has a finite one, otherwise on the
 pass indicator (1 PASS, 0 otherwise), and the data say which. The input of the largest index is
-``strongest``; it is the ``driver`` only when it is more than chance at :data:`SIGNIFICANCE`: on
-rank correlations when the permutation test of the largest |rho| gives p below it, on Sobol'
-indices when the total index's bootstrap interval lies above 0 (otherwise the driver is None,
-as when the output does not vary: a handful of samples names no driver). ``batch_fallbacks`` names each node
+``strongest``; it is the ``driver`` only when its ``rule`` holds: on rank correlations, the
+permutation test of the largest |rho| over the inputs gives p below :data:`SIGNIFICANCE`; on
+Sobol' indices, the largest total index's 95 % bootstrap interval lies above 0 (a check of that
+one index: its selection among the inputs is not accounted for). Otherwise the driver is None,
+as when the output does not vary: a handful of samples names no driver. ``batch_fallbacks`` names each node
 whose batch function failed as a whole on some batch, its first sample and why (those samples ran
 one by one: the same verdicts, without the batching's saving). The summary counts the samples
 with an ERROR verdict and gives the earliest message of a requirement that has one (the root
@@ -36,6 +37,8 @@ from mrdamper.verify.verdicts import Status, Verdict
 MET, MISSED, UNPROVEN = "met", "missed", "unproven"
 #: The level at which the strongest input becomes the driver (the rank test's p must be below it).
 SIGNIFICANCE = 0.05
+_RANK_RULE = f"permutation test of the largest |rho| over the inputs: p < {SIGNIFICANCE:g}"
+_SOBOL_RULE = "the largest total index's 95 % bootstrap interval lies above 0"
 _PASS, _FAIL, _ERROR, _NOT_VERIFIED = (STATUS_CODES.index(s) for s in
                                        (Status.PASS, Status.FAIL, Status.ERROR, Status.NOT_VERIFIED))
 
@@ -65,27 +68,27 @@ def _sensitivity(result: StudyResult, column: int) -> dict[str, Any]:
     seed = result.study.plan.seed
     if result.design.method == "sobol":
         if not estimators.varies(output):
-            return {"on": on, "method": "sobol", "level": SIGNIFICANCE, "driver": None, "strongest": None,
-                    "indices": []}
+            return {"on": on, "method": "sobol", "rule": _SOBOL_RULE, "level": None, "driver": None,
+                    "strongest": None, "indices": []}
         found = estimators.sobol_indices(output, len(paths), seed)
         indices = [{"input": p, "S1": found["S1"][i], "S1_conf": found["S1_conf"][i], "ST": found["ST"][i],
                     "ST_conf": found["ST_conf"][i]} for i, p in enumerate(paths)]
         best = max(range(len(paths)), key=lambda i: _finite_or(found["ST"][i], -math.inf))
         low = found["ST"][best] - found["ST_conf"][best]
         strongest = {"input": paths[best], "measure": "ST", "index": found["ST"][best], "low": low}
-        return {"on": on, "method": "sobol", "level": SIGNIFICANCE, "driver": strongest if low > 0.0 else None,
-                "strongest": strongest, "indices": indices}
+        return {"on": on, "method": "sobol", "rule": _SOBOL_RULE, "level": None,
+                "driver": strongest if low > 0.0 else None, "strongest": strongest, "indices": indices}
     chosen = output[rows]
     if chosen.size < 3 or not estimators.varies(chosen):
-        return {"on": on, "method": "spearman", "level": SIGNIFICANCE, "driver": None, "strongest": None,
-                "indices": []}
+        return {"on": on, "method": "spearman", "rule": _RANK_RULE, "level": SIGNIFICANCE, "driver": None,
+                "strongest": None, "indices": []}
     rho = estimators.rank_correlations(result.inputs[rows], chosen)
     indices = [{"input": p, "rho": rho[i]} for i, p in enumerate(paths)]
     best = max(range(len(paths)), key=lambda i: _finite_or(abs(rho[i]), -math.inf))
     p_value = estimators.strongest_rank_correlation_p(result.inputs[rows], chosen, seed)
     strongest = {"input": paths[best], "measure": "rho", "index": rho[best], "p": p_value}
-    return {"on": on, "method": "spearman", "level": SIGNIFICANCE, "driver": strongest if p_value < SIGNIFICANCE
-            else None, "strongest": strongest, "indices": indices}
+    return {"on": on, "method": "spearman", "rule": _RANK_RULE, "level": SIGNIFICANCE,
+            "driver": strongest if p_value < SIGNIFICANCE else None, "strongest": strongest, "indices": indices}
 
 
 def _finite_or(value: float, fallback: float) -> float:

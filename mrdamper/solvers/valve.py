@@ -164,9 +164,10 @@ def current_for_force(
         force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model)
         return force.total_n - force_n
 
-    ends = {0.0: shortfall(0.0), max_current_a: shortfall(max_current_a)}
+    ends = {0.0: shortfall(0.0)}
     if ends[0.0] >= 0.0:
         return 0.0
+    ends[max_current_a] = shortfall(max_current_a)
     if ends[max_current_a] < 0.0:
         return math.inf
 

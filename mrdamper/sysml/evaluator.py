@@ -402,8 +402,8 @@ def _gather(plan: NodePlan, values: Mapping[str, ValueRecord]) -> tuple[list[Inp
         if param.unit is None or isinstance(record.value, str):
             inputs.append(InputRecord(param.name, record.value, None, item.source))  # type: ignore[arg-type]
         else:
-            inputs.append(InputRecord(param.name, convert(record.value, record.unit, param.unit or ""),  # type: ignore[arg-type]
-                                      param.unit, item.source))
+            value = convert(record.value, record.unit, param.unit or "")  # type: ignore[arg-type] # a number here
+            inputs.append(InputRecord(param.name, value, param.unit, item.source))
     return inputs, None
 
 

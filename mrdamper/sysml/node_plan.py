@@ -66,8 +66,10 @@ def node_plan(model: SystemModel, node_id: str) -> NodePlan:
     """The plan of ``node_id`` in ``model``."""
     targets = _targets(model, node_id)
     usage = model.element(node_id)
-    if not isinstance(usage, ConstraintUsage) or usage.type not in model:
-        return NodePlan(node_id, None, None, "not a constraint usage of a known block", (), targets)
+    if not isinstance(usage, ConstraintUsage):
+        return NodePlan(node_id, None, None, "not a constraint usage", (), targets)
+    if usage.type not in model:
+        return NodePlan(node_id, None, None, f"its block {usage.type} is not in the model", (), targets)
     block = model.element(usage.type)
     if not isinstance(block, ConstraintBlock):
         return NodePlan(node_id, usage, None, f"{usage.type} is not a constraint block", (), targets)
@@ -93,7 +95,9 @@ def constant_input(usage: ConstraintUsage, param: Parameter) -> InputRecord:
     try:
         value = constant_value(raw, param.unit)
     except UnitError as err:
-        raise UnitError(f"constant {param.name}: {err.message}", element=usage.id) from None  # the message quotes it
+        quoted = repr(raw) in err.message  # a conversion error quotes the constant, an unknown unit only the unit
+        raise UnitError(f"constant {param.name}{'' if quoted else f'={raw!r}'}: {err.message}",
+                        element=usage.id) from None
     return InputRecord(param.name, value, param.unit, "constant")
 
 

@@ -91,6 +91,8 @@ def test_a_perfect_rank_correlation_of_four_samples_is_not_significant() -> None
     many = np.random.default_rng(2).random((60, 4))
     assert estimators.strongest_rank_correlation_p(many, many[:, 2] ** 3, seed=0) == pytest.approx(1 / 1000)
     assert estimators.strongest_rank_correlation_p(many, np.ones(60), seed=0) == 1.0
+    with pytest.raises(ParameterError, match="at least one reordering"):
+        estimators.strongest_rank_correlation_p(many, many[:, 2], seed=0, permutations=0)
 
 
 def test_sobol_indices_of_a_linear_function_are_its_variance_shares() -> None:

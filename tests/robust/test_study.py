@@ -3,6 +3,7 @@ the same arrays in this process and on a local Dask cluster, and the reports."""
 
 from __future__ import annotations
 
+import csv
 import json
 import math
 import shutil
@@ -14,6 +15,7 @@ from scipy import stats
 
 from mrdamper.cli import main
 from mrdamper.errors import ProblemsError
+from mrdamper.export.robust_report import describe_driver
 from mrdamper.robust import summary
 from mrdamper.robust.adapt import study_model
 from mrdamper.robust.batch import nominal
@@ -54,10 +56,21 @@ def test_a_handful_of_samples_names_no_driver_and_the_reports_say_why(linear_pro
     out = tmp_path / "robust"
     main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "4", "--out", str(out)])
     printed = next(x for x in capsys.readouterr().out.splitlines() if x.startswith("REQ-L-001"))
-    assert "none at 0.05 (strongest Part.x, rho -1.00, p " in printed
-    header = (out / "robustness.csv").read_text().splitlines()[0]
-    assert "driver_p" in header.split(",")
-    assert "none at 0.05 (strongest Part.x" in (out / "robustness.html").read_text()
+    p_text = f"p {line['strongest']['p']:.3g}"
+    assert f"none (strongest Part.x, rho -1.00, {p_text} >= 0.05)" in printed
+    row = next(r for r in csv.DictReader((out / "robustness.csv").read_text().splitlines()) if r["id"] == "REQ-L-001")
+    assert (row["driver"], row["strongest"], float(row["strongest_p"])) == ("", "Part.x", line["strongest"]["p"])
+    assert f"none (strongest Part.x, rho -1.00, {p_text} &gt;= 0.05)" in (out / "robustness.html").read_text()
+
+
+@pytest.mark.parametrize(("low", "expected"), [
+    (0.81, "Part.x (ST +0.93, 95 % interval from +0.81)"),
+    (-0.02, "none (strongest Part.x, ST +0.93, its 95 % interval reaches 0)"),
+])
+def test_a_sobol_driver_is_described_by_its_interval(low: float, expected: str) -> None:
+    strongest = {"input": "Part.x", "measure": "ST", "index": 0.93, "low": low}
+    sensitivity = {"method": "sobol", "level": None, "strongest": strongest, "driver": strongest if low > 0 else None}
+    assert describe_driver(sensitivity) == expected
 
 
 def test_a_computed_value_is_cut_from_its_producer_so_the_sample_sets_it(linear_project: Path) -> None:

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 import pytest
 
+from mrdamper.errors import ModelError
 from mrdamper.sysml.assembly import assemble
 from mrdamper.sysml.elements import (
     Binding,
@@ -202,19 +203,45 @@ def test_samples_with_equal_inputs_split_the_one_computation_time(monkeypatch: p
     assert sum(e.nodes["U"].seconds for e in evaluations) == pytest.approx(clock.now)
 
 
-@pytest.mark.parametrize(("constant", "expected"), [("300 mm", 0.09), ("3 s", None)], ids=["converted", "wrong-unit"])
-def test_a_constant_and_its_unit_error_reach_every_sample_of_a_batch(constant: str, expected: float | None):
-    model = assemble("t", [
+def _constant_model(constant: str) -> SystemModel:
+    return assemble("t", [
         ConstraintBlock(id="C", function=_square, parameters=[Parameter(name="x", unit="m"),
                                                               Parameter(name="y", direction="out", unit="m")]),
         ConstraintUsage(id="U", type="C", constants={"x": constant}),
     ])[0]
-    evaluations = Evaluator().evaluate_batch(model, [{}, {}, {}])
+
+
+@pytest.mark.parametrize(("constant", "expected"), [
+    ("300 mm", 0.09),
+    ("3 s", "U: constant x: '3 s': cannot convert s to m ([time] vs [length])"),
+    ("3 furlongz", "U: constant x='3 furlongz': unknown unit 'furlongz'"),
+], ids=["converted", "wrong-unit", "unknown-unit"])
+def test_a_constant_and_its_unit_error_reach_every_sample_of_a_batch(constant: str, expected: float | str) -> None:
+    evaluations = Evaluator().evaluate_batch(_constant_model(constant), [{}, {}, {}])
     for evaluation in evaluations:
         result = evaluation.nodes["U"]
-        if expected is None:
+        if isinstance(expected, str):
             assert result.status is NodeStatus.ERROR
-            assert result.message == "U: constant x: '3 s': cannot convert s to m ([time] vs [length])"
+            assert result.message.startswith(expected), result.message
         else:
             assert result.status is NodeStatus.OK
             assert result.outputs["y"] == pytest.approx(expected, rel=1e-15)
+
+
+def test_a_constant_is_converted_once_for_a_whole_batch(monkeypatch: pytest.MonkeyPatch) -> None:
+    from mrdamper.sysml import node_plan  # noqa: PLC0415
+
+    calls = []
+    convert = node_plan.constant_value
+    monkeypatch.setattr(node_plan, "constant_value", lambda *a: calls.append(a) or convert(*a))
+    evaluations = Evaluator().evaluate_batch(_constant_model("300 mm"), [{}, {}, {}, {}])
+    assert [e.nodes["U"].outputs["y"] for e in evaluations] == [pytest.approx(0.09, rel=1e-15)] * 4
+    assert calls == [("300 mm", "m")]
+
+
+def test_a_usage_of_a_missing_block_names_the_block() -> None:
+    model, issues = assemble("t", [ConstraintUsage(id="U", type="Nope")])
+    assert issues  # the dangling type is reported by assembly, and the evaluator says what it lacks
+    with pytest.raises(ModelError, match="U: its block Nope is not in the model"):
+        Evaluator().inputs(model, "U", {})
+    assert Evaluator().evaluate(model).nodes["U"].message == "its block Nope is not in the model"

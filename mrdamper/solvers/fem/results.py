@@ -158,9 +158,10 @@ class FemResult:
     @functools.cached_property
     def gap_end_flux_wb(self) -> tuple[float, float]:
         """Upward flux through the gap's lower and upper end over the pole, Wb (from B_z)."""
-        wall = self.geometry.piston_radius_m + self.geometry.gap_m
-        return tuple(axial_flux_by_quadrature(self.solution, z, self.geometry.piston_radius_m, wall)  # type: ignore[return-value]
-                     for z in pole_span(self.geometry))
+        inner = self.geometry.piston_radius_m
+        lower, upper = (axial_flux_by_quadrature(self.solution, z, inner, inner + self.geometry.gap_m)
+                        for z in pole_span(self.geometry))
+        return lower, upper
 
     @functools.cached_property
     def field_map(self) -> FieldMap:
