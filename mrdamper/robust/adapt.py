@@ -31,7 +31,8 @@ def held_block_id(usage_id: str) -> str:
 def _constant_block(usage: ConstraintUsage, model: SystemModel, evaluation: Evaluation) -> ConstraintBlock:
     result = evaluation.nodes.get(usage.id)
     if result is None or result.status is not NodeStatus.OK:
-        why = "it was not evaluated" if result is None else f"its nominal evaluation is {result.status}: {result.message}"
+        why = ("it was not evaluated" if result is None
+               else f"its nominal evaluation is {result.status}: {result.message}")
         raise ModelError(f"cannot hold it at its nominal outputs: {why}", element=usage.id)
     block = model.element(usage.type)
     if not isinstance(block, ConstraintBlock):

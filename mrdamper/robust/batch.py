@@ -10,9 +10,9 @@ call as its reference (the simulations run in one compiled kernel call, the fiel
 start from the nominal design's, so a sample's values do not depend on its batch). They
 read the base through a :class:`SampleCache` that keeps the batch's own results (their values:
 the time histories are dropped as each node returns) only as long as the batch, so memory stays
-flat however many samples a worker runs, and nothing of a sample is written to disk. Each sample's verdicts come from one
-:func:`mrdamper.verify.verdicts.judge`, reduced to a status code, the value and the margin of
-every requirement.
+flat however many samples a worker runs, and nothing of a sample is written to disk. Each
+sample's verdicts come from one :func:`mrdamper.verify.verdicts.judge`, reduced to a status
+code, the value and the margin of every requirement.
 """
 
 from __future__ import annotations
@@ -204,5 +204,5 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     return BatchResult(task.start, statuses, values, margins, messages, fallbacks)
 
 
-__all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache", "evaluate_batch",
-           "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]
+__all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache",
+           "evaluate_batch", "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]

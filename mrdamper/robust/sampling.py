@@ -91,7 +91,8 @@ def correlation_factor(matrix: np.ndarray) -> np.ndarray:
     try:
         return np.linalg.cholesky(m)
     except np.linalg.LinAlgError:
-        raise ParameterError("the correlations do not form a positive-definite matrix", element="correlations") from None
+        raise ParameterError("the correlations do not form a positive-definite matrix",
+                             element="correlations") from None
 
 
 def correlate(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:

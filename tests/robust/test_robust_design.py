@@ -33,7 +33,8 @@ def test_the_default_tolerances_are_those_of_the_default_study() -> None:
     for path, name in GEOMETRY.items():
         assert getattr(tol, name) == pytest.approx(_si(inputs[path]["tolerance"]) / 3), path
     assert tol.viscosity_relative == pytest.approx(_si(inputs["MRDamper.Fluid.viscosity"]["relative_tolerance"]) / 3)
-    assert tol.yield_stress_relative == pytest.approx(_si(inputs["MRDamper.Fluid.yield_scale"]["relative_tolerance"]) / 3)
+    yield_spread = inputs["MRDamper.Fluid.yield_scale"]["relative_tolerance"]
+    assert tol.yield_stress_relative == pytest.approx(_si(yield_spread) / 3)
     heating = inputs["MRDamper.Electromagnet.Coil.max_current"]
     assert tol.coil_temperature_rise_k == tuple(_si(t) for t in heating["temperature_rise"])
     assert tol.copper_coefficient_per_k == pytest.approx(_si(heating["coefficient"]))

@@ -79,7 +79,8 @@ def test_a_batch_gives_what_one_evaluation_per_sample_gives(fail: bool):
     alone = [Evaluator().evaluate(_model(None), sample) for sample in SAMPLES]
     assert [_summary(e) for e in together] == [_summary(e) for e in alone]
     assert together[1].values["V.y"].value == 81.0
-    assert together[2].nodes["U"].status is NodeStatus.ERROR and "must not be negative" in together[2].nodes["U"].message
+    negative = together[2].nodes["U"]
+    assert negative.status is NodeStatus.ERROR and "must not be negative" in negative.message
     assert together[4].nodes["U"].status is NodeStatus.ERROR  # a NaN input never reaches the function
     assert batch.calls == [[1.0, 3.0, -1.0]]  # one call for the node, equal inputs once, the NaN kept out
     # x = -1 fails alone too, which explains the batch's failure: no fallback is reported
