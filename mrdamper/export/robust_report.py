@@ -140,8 +140,9 @@ def _requirement_row(r: dict[str, Any]) -> str:
     margin = r["margin_quantiles"] or {}
     lo, hi = r["interval"]
     sensitivity = r["sensitivity"]
+    measured = {"margin": "the margin", "pass": "the pass indicator"}.get(sensitivity["on"], sensitivity["on"])
     drives = escape(describe_driver(sensitivity)) + ("" if sensitivity.get("strongest") is None
-                                                      else f", on the {escape(sensitivity['on'])}")
+                                                      else f", on {escape(measured)}")
     return (f'<tr><td><a href="#{escape(r["id"])}">{escape(r["id"])}</a></td><td>{escape(r["name"])}</td>'
             f'<td>{escape(r["level"])}</td>'
             f'<td>{_tag(r["nominal"]["status"], COLOURS)}</td>{_num(r["p_pass"])}'
