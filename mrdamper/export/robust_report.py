@@ -25,7 +25,7 @@ TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven":
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
                "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "strongest",
-               "strongest_index", "strongest_p", "strongest_low", "sensitivity_on")
+               "strongest_measure", "strongest_index", "strongest_p", "strongest_low", "sensitivity_on")
 
 
 def _finite(data: Any) -> Any:  # noqa: ANN401 - any JSON value
@@ -51,7 +51,8 @@ def _row(r: dict[str, Any]) -> list[Any]:
             r["errors"], r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
             margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"), strongest.get("input"),
-            strongest.get("index"), strongest.get("p"), strongest.get("low"), r["sensitivity"]["on"]]
+            strongest.get("measure"), strongest.get("index"), strongest.get("p"), strongest.get("low"),
+            r["sensitivity"]["on"]]
 
 
 def render_csv(data: dict[str, Any]) -> str:
@@ -131,6 +132,11 @@ def describe_driver(sensitivity: dict[str, Any]) -> str:
     return f"{strongest['input']} ({index}, {test})"
 
 
+def _measured_on(sensitivity: dict[str, Any]) -> str:
+    """What the sensitivity is computed on, in words."""
+    return {"margin": "the margin", "pass": "the pass indicator"}.get(sensitivity["on"], sensitivity["on"])
+
+
 def _num(value: Any) -> str:  # noqa: ANN401
     return f'<td class="num">{escape(format_number(value))}</td>'
 
@@ -140,9 +146,8 @@ def _requirement_row(r: dict[str, Any]) -> str:
     margin = r["margin_quantiles"] or {}
     lo, hi = r["interval"]
     sensitivity = r["sensitivity"]
-    measured = {"margin": "the margin", "pass": "the pass indicator"}.get(sensitivity["on"], sensitivity["on"])
     drives = escape(describe_driver(sensitivity)) + ("" if sensitivity.get("strongest") is None
-                                                      else f", on {escape(measured)}")
+                                                      else f", on {escape(_measured_on(sensitivity))}")
     return (f'<tr><td><a href="#{escape(r["id"])}">{escape(r["id"])}</a></td><td>{escape(r["name"])}</td>'
             f'<td>{escape(r["level"])}</td>'
             f'<td>{_tag(r["nominal"]["status"], COLOURS)}</td>{_num(r["p_pass"])}'
@@ -182,7 +187,8 @@ def _details(r: dict[str, Any]) -> str:
         keys = [k for k in indices[0] if k != "input"]
         head = "".join(f"<th>{escape(k)}</th>" for k in keys)
         body = "".join(f"<tr><td>{escape(i['input'])}</td>{''.join(_num(i[k]) for k in keys)}</tr>" for i in indices)
-        parts.append(f"<table><tr><th>input (on {escape(r['sensitivity']['on'])})</th>{head}</tr>{body}</table>")
+        on = escape(_measured_on(r["sensitivity"]))
+        parts.append(f"<table><tr><th>input (on {on})</th>{head}</tr>{body}</table>")
     if r["own_criterion"]:
         own = r["own_criterion"]
         parts.append(f"<p>Its own criterion, children apart: P = {format_number(own['p_pass'])} "

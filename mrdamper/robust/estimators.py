@@ -94,7 +94,8 @@ def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: i
     ``seed``, so every scheduler gets the same p). 1 when the output does not vary."""
     if inputs.shape[0] != output.shape[0] or output.shape[0] < 3:
         raise ParameterError("needs one output per sample and at least 3 samples", element="output")
-    if count("permutations", permutations) < 1:
+    permutations = count("permutations", permutations)
+    if permutations < 1:
         raise ParameterError("needs at least one reordering", element="permutations")
     if not varies(output):
         return 1.0

@@ -12,7 +12,8 @@ pass indicator (1 PASS, 0 otherwise), and the data say which. The input of the l
 permutation test of the largest |rho| over the inputs gives p below :data:`SIGNIFICANCE`; on
 Sobol' indices, the largest total index's 95 % bootstrap interval lies above 0 (a check of that
 one index: its selection among the inputs is not accounted for). Otherwise the driver is None, as
-when the output does not vary (a handful of samples rarely names one). ``batch_fallbacks`` names
+when the output does not vary (with a handful of samples the rank test rarely names one; a
+Sobol' interval from a few rows means little). ``batch_fallbacks`` names
 each node whose batch function failed as a whole on some batch, its first sample and why (those
 samples ran one by one: the same verdicts, without the batching's saving). The summary counts the samples
 with an ERROR verdict and gives the earliest message of a requirement that has one (the root

@@ -59,8 +59,12 @@ def test_a_handful_of_samples_names_no_driver_and_the_reports_say_why(linear_pro
     p_text = f"p {line['strongest']['p']:.3g}"
     assert f"none (strongest Part.x, rho -1.00, {p_text} >= 0.05)" in printed
     row = next(r for r in csv.DictReader((out / "robustness.csv").read_text().splitlines()) if r["id"] == "REQ-L-001")
-    assert (row["driver"], row["strongest"], float(row["strongest_p"])) == ("", "Part.x", line["strongest"]["p"])
-    assert f"none (strongest Part.x, rho -1.00, {p_text} &gt;= 0.05)" in (out / "robustness.html").read_text()
+    found = (row["driver"], row["strongest"], row["strongest_measure"], row["strongest_low"])
+    assert found == ("", "Part.x", "rho", "")
+    assert (float(row["strongest_index"]), float(row["strongest_p"])) == (pytest.approx(-1.0), line["strongest"]["p"])
+    html = (out / "robustness.html").read_text()
+    assert f"none (strongest Part.x, rho -1.00, {p_text} &gt;= 0.05), on the margin" in html
+    assert "<th>input (on the margin)</th>" in html
 
 
 @pytest.mark.parametrize(("low", "expected"), [
@@ -192,6 +196,7 @@ def test_a_sobol_plan_reports_sobol_indices(linear_project: Path) -> None:
     assert indices["Part.k"]["ST"] == pytest.approx(0.0, abs=0.05)
     driver = line["sensitivity"]["driver"]  # its interval lies above 0
     assert driver == line["sensitivity"]["strongest"] and driver["input"] == "Part.x" and driver["low"] > 0.5
+    assert line["sensitivity"]["level"] is None and "95 % bootstrap interval" in line["sensitivity"]["rule"]
 
 
 def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(

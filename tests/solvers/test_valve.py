@@ -110,3 +110,17 @@ def test_current_for_force_is_zero_or_infinite_outside_the_current_range():
     assert valve.current_for_force(GEO, 2.0 * _total(2.0), 0.5, fluid=FLUID, max_current_a=2.0) == math.inf
     with pytest.raises(valve.ParameterError, match="tolerance_a"):
         valve.current_for_force(GEO, _total(1.0), 0.5, fluid=FLUID, tolerance_a=0.0)
+
+
+def test_current_for_force_evaluates_no_force_twice(monkeypatch):
+    # brentq starts at the bracket's ends, which are known; a force the damper makes off needs one
+    calls = []
+    force = valve.damper_force
+    target, small = _total(0.7), 0.5 * _total(0.0)
+    monkeypatch.setattr(valve, "damper_force", lambda geometry, current, *a, **k: calls.append(current) or
+                        force(geometry, current, *a, **k))
+    assert valve.current_for_force(GEO, small, 0.5, fluid=FLUID) == 0.0
+    assert calls == [0.0]
+    calls.clear()
+    valve.current_for_force(GEO, target, 0.5, fluid=FLUID)
+    assert len(calls) == len(set(calls)) and calls[:2] == [0.0, valve.CURRENT_CHECK_LIMIT_A]
