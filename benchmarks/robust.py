@@ -4,7 +4,7 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
 
 1. the cost of one sample of a batch against one warm deterministic evaluation (numba kernels
    compiled, no cached result) of every requirement, in this process on one numba thread (as a
-   study's worker runs), with nothing held and
+   study's worker runs; medians of ``K`` evaluations and of ``K`` batches), with nothing held and
    with the study's held usages (the PID design, the skyhook band), against the target (within
    3 x the warm evaluation divided by the number of requirements), and the share of a sample
    the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
@@ -29,6 +29,7 @@ from __future__ import annotations
 import argparse
 import collections
 import os
+import statistics
 import time
 
 from mrdamper import cli
@@ -69,10 +70,12 @@ def _samples(count: int) -> tuple[Study, np.ndarray]:
     return study, inputs
 
 
-def per_sample_cost(count: int) -> None:
-    """Item 1: one sample (of one batch of ``count``) against one warm evaluation of every requirement,
+def per_sample_cost(count: int, repeat: int = 3) -> None:
+    """Item 1: one sample (of a batch of ``count``) against one warm evaluation of every requirement,
     both on one numba thread, as a worker of the study runs (``prange`` would otherwise spread a
-    batch's open-loop runs over the cores and the floor would count wall time, not a core's)."""
+    batch's open-loop runs over the cores and the floor would count wall time, not a core's); the
+    medians of ``repeat`` warm evaluations and, with the study's held usages, of ``repeat`` batches
+    of other samples (the machine's speed varies from run to run)."""
     import numba  # noqa: PLC0415 - loaded by the model anyway
 
     numba.set_num_threads(1)
@@ -80,29 +83,36 @@ def per_sample_cost(count: int) -> None:
     base = nominal(None, None)
     print(f"load + nominal evaluation: {time.perf_counter() - started:.1f} s "
           f"({len(base.requirement_ids)} requirements, variant {base.project.variant})")
-    started = time.perf_counter()
-    evaluation = Evaluator(cache=ResultStore()).evaluate(base.project.model)  # type: ignore[arg-type]
-    judge(base.project.model, evaluation)
-    verify_s = time.perf_counter() - started
-    study, inputs = _samples(count)
+    runs = []
+    for _ in range(repeat):
+        started = time.perf_counter()
+        evaluation = Evaluator(cache=ResultStore()).evaluate(base.project.model)  # type: ignore[arg-type]
+        judge(base.project.model, evaluation)
+        runs.append(time.perf_counter() - started)
+    verify_s = statistics.median(runs)
+    study, inputs = _samples(count * repeat)
     n = len(base.requirement_ids)
-    print(f"one warm evaluation of every requirement, no cached result: {verify_s:.2f} s "
-          f"({1e3 * verify_s / n:.1f} ms per requirement)")
+    print(f"one warm evaluation of every requirement, no cached result: {verify_s:.2f} s, the median of {repeat} "
+          f"({min(runs):.2f}-{max(runs):.2f} s; {1e3 * verify_s / n:.1f} ms per requirement)")
     sample_s = 0.0
     for held in ((), study.held):
         prepared(None, None, study.paths, held)
-        started = time.perf_counter()
-        evaluate_batch(BatchTask(None, None, study.paths, held, inputs, 0))
-        sample_s = (time.perf_counter() - started) / count
-        print(f"one sample of every requirement, holding {', '.join(held) or 'nothing'} (one batch of {count}, "
-              f"this process): {sample_s:.3f} s ({1e3 * sample_s / n:.1f} ms per requirement) = "
+        times = []
+        for k in range(repeat if held else 1):
+            started = time.perf_counter()
+            evaluate_batch(BatchTask(None, None, study.paths, held, inputs[k * count:(k + 1) * count], k * count))
+            times.append((time.perf_counter() - started) / count)
+        sample_s = statistics.median(times)
+        print(f"one sample of every requirement, holding {', '.join(held) or 'nothing'} (the median of {len(times)} "
+              f"batch(es) of {count}: {', '.join(f'{1e3 * t:.0f}' for t in times)} ms, this process): "
+              f"{sample_s:.3f} s ({1e3 * sample_s / n:.1f} ms per requirement) = "
               f"{sample_s / verify_s:.2f} x the warm evaluation")
     target_s = TARGET_SAMPLE_FACTOR * verify_s / n
     print(f"target: a sample within {TARGET_SAMPLE_FACTOR:g} x the warm evaluation / its {n} requirements = "
           f"{1e3 * target_s:.0f} ms; the study's sample: {1e3 * sample_s:.0f} ms, "
           f"{'met' if sample_s <= target_s else 'not met'} ({sample_s / target_s:.1f} x the target)")
-    fem_share(study, inputs)
-    kernel_floor(study, inputs, target_s)
+    fem_share(study, inputs[:count])
+    kernel_floor(study, inputs[:count], target_s)
 
 
 def fem_share(study: Study, inputs: np.ndarray) -> None:
@@ -221,10 +231,12 @@ def main() -> None:
     parser.add_argument("--per-sample", type=int, default=8,
                         help="samples (one batch: the default plan's 8) in the per-sample cost")
     parser.add_argument("--per-worker", type=int, default=32, help="samples per worker in the timed runs")
-    parser.add_argument("--repeat", type=int, default=3, help="timed runs per cluster (the best is kept)")
+    parser.add_argument("--repeat", type=int, default=3,
+                        help="timed runs per cluster (the best is kept), and warm evaluations and batches in the "
+                        "per-sample cost (their medians are kept)")
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()
-    per_sample_cost(args.per_sample)
+    per_sample_cost(args.per_sample, args.repeat)
     one = throughput(1, args.per_worker, args.repeat)
     two = throughput(2, 2 * args.per_worker, args.repeat)
     print(f"2 workers / 1 worker: {two / one:.2f} x (target >= {TARGET_SPEEDUP})")
