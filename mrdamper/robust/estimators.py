@@ -78,12 +78,11 @@ def varies(output: np.ndarray) -> bool:
 
 
 def rank_correlations(inputs: np.ndarray, output: np.ndarray) -> list[float]:
-    """Spearman's rho of each input column with the output (finite values, at least 3 rows)."""
+    """Spearman's rho of each input column with the output (finite values, at least 3 rows; 0 for a
+    column or an output that does not vary): the product of their centred, scaled average ranks."""
     if inputs.shape[0] != output.shape[0] or output.shape[0] < 3:
         raise ParameterError("needs one output per sample and at least 3 samples", element="output")
-    if not varies(output):
-        return [0.0] * inputs.shape[1]
-    return [float(stats.spearmanr(inputs[:, i], output).statistic) for i in range(inputs.shape[1])]
+    return [float(rho) for rho in _output_ranks(output) @ _centred_ranks(np.asarray(inputs, float))]
 
 
 def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: int,
@@ -100,7 +99,7 @@ def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: i
     if not varies(output):
         return 1.0
     ranks = _centred_ranks(np.asarray(inputs, float))
-    target = _centred_ranks(np.asarray(output, float)[:, None])[:, 0]
+    target = _output_ranks(output)
     observed = float(np.max(np.abs(target @ ranks)))
     rng = np.random.default_rng(seed)
     reached = 0
@@ -109,6 +108,10 @@ def strongest_rank_correlation_p(inputs: np.ndarray, output: np.ndarray, seed: i
         shuffled = target[rng.permuted(np.tile(np.arange(target.size), (size, 1)), axis=1)]
         reached += int(np.count_nonzero(np.max(np.abs(shuffled @ ranks), axis=1) >= observed * (1.0 - 1e-12)))
     return (1 + reached) / (1 + permutations)
+
+
+def _output_ranks(output: np.ndarray) -> np.ndarray:
+    return _centred_ranks(np.asarray(output, float)[:, None])[:, 0]
 
 
 def _centred_ranks(columns: np.ndarray) -> np.ndarray:

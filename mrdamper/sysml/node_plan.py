@@ -64,17 +64,18 @@ class NodePlan:
 
 def node_plan(model: SystemModel, node_id: str) -> NodePlan:
     """The plan of ``node_id`` in ``model``."""
-    targets = _targets(model, node_id)
     usage = model.element(node_id)
     if not isinstance(usage, ConstraintUsage):
-        return NodePlan(node_id, None, None, "not a constraint usage", (), targets)
+        return NodePlan(node_id, None, None, "not a constraint usage", (), _targets(model, node_id, None))
     if usage.type not in model:
-        return NodePlan(node_id, None, None, f"its block {usage.type} is not in the model", (), targets)
+        return NodePlan(node_id, None, None, f"its block {usage.type} is not in the model", (),
+                        _targets(model, node_id, None))
     block = model.element(usage.type)
     if not isinstance(block, ConstraintBlock):
-        return NodePlan(node_id, usage, None, f"{usage.type} is not a constraint block", (), targets)
-    targets = tuple(OutputTarget(t.path, t.output, t.unit, _declared_unit(block, t.output)) for t in targets)
-    return NodePlan(node_id, usage, block, "", tuple(_input(model, usage, p) for p in block.inputs), targets)
+        return NodePlan(node_id, usage, None, f"{usage.type} is not a constraint block", (),
+                        _targets(model, node_id, None))
+    return NodePlan(node_id, usage, block, "", tuple(_input(model, usage, p) for p in block.inputs),
+                    _targets(model, node_id, block))
 
 
 def _input(model: SystemModel, usage: ConstraintUsage, param: Parameter) -> InputPlan:
@@ -94,24 +95,24 @@ def constant_input(usage: ConstraintUsage, param: Parameter) -> InputRecord:
     raw = usage.constants[param.name]
     try:
         value = constant_value(raw, param.unit)
-    except UnitError as err:
-        quoted = repr(raw) in err.message  # a conversion error quotes the constant, an unknown unit only the unit
-        raise UnitError(f"constant {param.name}{'' if quoted else f'={raw!r}'}: {err.message}",
-                        element=usage.id) from None
+    except UnitError as err:  # its message quotes the constant
+        raise UnitError(f"constant {param.name}: {err.message}", element=usage.id) from None
     return InputRecord(param.name, value, param.unit, "constant")
 
 
-def _declared_unit(block: ConstraintBlock, name: str) -> str:
-    param = block.parameter(name)
+def _declared_unit(block: ConstraintBlock | None, name: str) -> str:
+    param = block.parameter(name) if block is not None else None
     return (param.unit or "") if param else ""
 
 
-def _targets(model: SystemModel, node_id: str) -> tuple[OutputTarget, ...]:
-    """The values the node's outputs are bound to, sorted by path (declared units not yet known)."""
+def _targets(model: SystemModel, node_id: str, block: ConstraintBlock | None) -> tuple[OutputTarget, ...]:
+    """The values the node's outputs are bound to, sorted by path, with the units ``block`` declares
+    for them ("" without a block: a node that fails has no outputs to convert)."""
     edges = sorted(((v, d) for _, v, d in model.graph.out_edges(node_id, data=True) if d["kind"] == "bind"),
                    key=lambda e: e[0])
     out = []
     for path, attrs in edges:
         prop = model.element(path)
-        out.append(OutputTarget(path, attrs["name"], prop.unit if isinstance(prop, ValueProperty) else "", ""))
+        unit = prop.unit if isinstance(prop, ValueProperty) else ""
+        out.append(OutputTarget(path, attrs["name"], unit, _declared_unit(block, attrs["name"])))
     return tuple(out)

@@ -53,13 +53,17 @@ def parse_quantity(text: str) -> pint.Quantity:
 def constant_value(raw: str | float, unit: str | None) -> float | str:
     """A constant as written (``'10 s'``, ``0.5``, ``'step'``) in ``unit``; a text when ``unit`` is None.
 
-    A bare number is taken in ``unit``; UnitError for a unit of another dimension.
+    A bare number is taken in ``unit``; UnitError, its message starting with the constant as
+    written, for a text that is not a quantity or a unit of another dimension.
     """
     if unit is None:
         return str(raw)
     if isinstance(raw, int | float) and not isinstance(raw, bool):
         return float(raw)
-    q = parse_quantity(str(raw))
+    try:
+        q = parse_quantity(str(raw))
+    except UnitError as err:  # "'x' is not a number ..." quotes it already, "unknown unit 'u'" does not
+        raise UnitError(err.message if err.message.startswith(repr(str(raw))) else f"{raw!r}: {err.message}") from None
     try:
         return convert(q.magnitude, f"{q.units:~}", unit)  # '5 %' into a ratio is 0.05
     except UnitError as err:

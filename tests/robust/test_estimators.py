@@ -61,6 +61,15 @@ def test_rank_correlation_finds_the_input_a_monotone_output_follows() -> None:
     assert max(abs(rho[0]), abs(rho[2])) < 0.2
 
 
+def test_rank_correlations_are_scipys_spearman_rho_with_ties_and_zero_for_a_constant_column() -> None:
+    rng = np.random.default_rng(8)
+    inputs = np.column_stack([rng.random(40), np.round(rng.random(40), 1), np.full(40, 2.0)])
+    output = inputs[:, 0] + rng.random(40)
+    found = estimators.rank_correlations(inputs, output)
+    assert found[:2] == pytest.approx([stats.spearmanr(inputs[:, i], output).statistic for i in range(2)], abs=1e-14)
+    assert found[2] == 0.0
+
+
 def test_the_strongest_rank_correlation_test_agrees_with_full_enumeration() -> None:
     # n = 6, two inputs (one with ties): the exact p of the largest |rho| over all 720 orderings
     rng = np.random.default_rng(11)

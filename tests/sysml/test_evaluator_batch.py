@@ -215,8 +215,9 @@ def _constant_model(constant: str) -> SystemModel:
 @pytest.mark.parametrize(("constant", "expected"), [
     ("300 mm", 0.09),
     ("3 s", "U: constant x: '3 s': cannot convert s to m ([time] vs [length])"),
-    ("3 furlongz", "U: constant x='3 furlongz': unknown unit 'furlongz'"),
-], ids=["converted", "wrong-unit", "unknown-unit"])
+    ("3 furlongz", "U: constant x: '3 furlongz': unknown unit 'furlongz'"),
+    ("three m", "U: constant x: 'three m' is not a number followed by a unit"),
+], ids=["converted", "wrong-unit", "unknown-unit", "not-a-quantity"])
 def test_a_constant_and_its_unit_error_reach_every_sample_of_a_batch(constant: str, expected: float | str) -> None:
     evaluations = Evaluator().evaluate_batch(_constant_model(constant), [{}, {}, {}])
     for evaluation in evaluations:

@@ -143,7 +143,7 @@ class FemResult:
     solution: FieldSolution  # the field itself (a start for a neighbouring geometry)
 
     # What only reports and plots read is computed when first read (a robustness study's
-    # samples read none of it: 2.5 ms of a 8 ms warm-started solve).
+    # samples read none of it: 2.5 ms of an 8 ms warm-started solve).
     @functools.cached_property
     def gap_entry_flux_wb(self) -> float:
         """Flux through the pole face r = R over the pole, Wb (from B_r)."""
