@@ -1,6 +1,9 @@
 """Atomic file output: write to a temporary file beside the target, then rename.
 
-A crash or an error half-way never leaves a half-written report behind.
+A crash or an error half-way never leaves a half-written report behind. A report folder is
+replaced whole, so it replaces only what a report folder may: nothing, an empty folder, or an
+earlier report of the same kind (:func:`check_replaceable`); never a file, the working folder or
+a folder of other files, which replacing would delete.
 """
 
 from __future__ import annotations
@@ -11,6 +14,8 @@ import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+from mrdamper.errors import OutputError
 
 
 def _umask() -> int:
@@ -62,14 +67,36 @@ def write_bytes(target: str | Path, data: bytes) -> Path:
     return Path(target)
 
 
+def check_replaceable(target: str | Path, marker: str) -> None:
+    """OutputError unless a report folder may replace ``target`` whole: it does not exist, is an
+    empty folder, or is an earlier report of this kind (``marker``, its main file, is in it). The
+    working folder and its parents are refused whatever they hold."""
+    target = Path(target)
+    where = Path.cwd().resolve()
+    resolved = target.resolve()
+    if resolved == where or resolved in where.parents:
+        raise OutputError("is the working folder or holds it; the reports replace their folder whole, so "
+                          "give a folder of their own (e.g. build/reports)", element=str(target))
+    if not target.exists() and not target.is_symlink():
+        return
+    if not target.is_dir() or target.is_symlink():
+        raise OutputError("exists and is not a folder; the reports need a folder of their own", element=str(target))
+    if any(target.iterdir()) and not (target / marker).is_file():
+        raise OutputError(f"holds other files and no {marker} of an earlier report; the reports replace their "
+                          "folder whole, which would delete them: give a new or empty folder", element=str(target))
+
+
 @contextmanager
-def atomic_folder(target: str | Path) -> Iterator[Path]:
+def atomic_folder(target: str | Path, marker: str | None = None) -> Iterator[Path]:
     """Yield an empty staging folder beside ``target``; on success it replaces ``target`` whole.
 
     On an exception the staging folder is removed and ``target`` (the previous reports) is
-    left as it was: a reader never sees a mix of old and new files.
+    left as it was: a reader never sees a mix of old and new files. With ``marker`` (the main
+    file of this kind of report) ``target`` must pass :func:`check_replaceable` first.
     """
     target = Path(target)
+    if marker is not None:
+        check_replaceable(target, marker)
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".new", dir=target.parent))
     try:

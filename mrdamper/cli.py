@@ -1,7 +1,9 @@
 """Command-line entry point: argument parsing and exit codes only.
 
 Exit codes: 0 every requirement passes (or the command succeeded), 1 some requirement
-fails or is not verified, 2 bad input or internal error.
+fails or is not verified, 2 bad input or internal error, 130 interrupted (Ctrl-C), 143
+terminated (SIGTERM). Every error is one line; an internal error's line names ``--debug``.
+An interrupt or a SIGTERM unwinds like an error, so no report is left half-written.
 
 Only the command being run is imported (:data:`mrdamper.commands.REGISTRY` lists the
 others by name and help), so ``mrdamper --help`` starts without the solver stack.
@@ -10,10 +12,13 @@ others by name and help), so ``mrdamper --help`` starts without the solver stack
 from __future__ import annotations
 
 import argparse
+import contextlib
 import os
+import signal
 import sys
+import threading
 import traceback
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 
 def limit_blas_threads() -> None:
@@ -31,11 +36,18 @@ from mrdamper import __version__  # noqa: E402 - after the thread limit, before 
 from mrdamper.commands import REGISTRY, Command, Entry, entry  # noqa: E402
 from mrdamper.errors import MrdamperError  # noqa: E402
 
+INTERRUPTED, TERMINATED = 130, 143  # 128 + SIGINT, 128 + SIGTERM: what a shell reports for them
+STOP_CODES = f"""  {INTERRUPTED}  interrupted (Ctrl-C), {TERMINATED} terminated (SIGTERM): nothing is left half-written
+"""
 EXIT_CODES = """exit codes:
   0  success: every requirement passes
   1  some requirement fails, errors or is not verified
   2  bad input (malformed file, unknown unit or name, impossible parameter) or internal error
-"""
+""" + STOP_CODES
+
+
+class Terminated(BaseException):  # noqa: N818 - a signal, like KeyboardInterrupt
+    """SIGTERM, raised in the main thread so that what is being written is cleaned up."""
 
 
 def build_parser(entries: Sequence[Entry], command: Command | None = None) -> argparse.ArgumentParser:
@@ -57,7 +69,7 @@ def build_parser(entries: Sequence[Entry], command: Command | None = None) -> ar
             command.name,
             help=registered.help,
             description=command.description or command.help,
-            epilog="exit codes:\n" + command.exit_codes,
+            epilog="exit codes:\n" + command.exit_codes + STOP_CODES,
             formatter_class=argparse.RawDescriptionHelpFormatter,
         )
         p.add_argument("--debug", action="store_true", help="show the traceback of an error")
@@ -89,11 +101,42 @@ def main(argv: Sequence[str] | None = None) -> int:
         parser.print_help()
         return 2
     try:
-        return command.run(args)
+        with _sigterm_raises():
+            return command.run(args)
     except MrdamperError as err:
         return _report(*(p.render() for p in getattr(err, "problems", [err])), debug=args.debug)
+    except KeyboardInterrupt:
+        return _stopped("interrupted", INTERRUPTED, debug=args.debug)
+    except Terminated:
+        return _stopped("terminated", TERMINATED, debug=args.debug)
     except Exception as err:  # noqa: BLE001 - the CLI promises one line and exit 2
-        return _report(f"internal error: {type(err).__name__}: {err}", debug=args.debug)
+        return _report(f"internal error: {type(err).__name__}: {err} (run again with --debug for the traceback)",
+                       debug=args.debug)
+
+
+@contextlib.contextmanager
+def _sigterm_raises() -> Iterator[None]:
+    """SIGTERM raises :class:`Terminated` in the main thread while a command runs (the previous
+    handler is put back after it); elsewhere, or where signals cannot be set, nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum: int, frame: object) -> None:
+        raise Terminated
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
+
+
+def _stopped(what: str, code: int, *, debug: bool) -> int:
+    if debug:
+        traceback.print_exc()
+    print(f"error: {what}; nothing was left half-written", file=sys.stderr)
+    return code
 
 
 def _report(*messages: str, debug: bool) -> int:
@@ -102,6 +145,4 @@ def _report(*messages: str, debug: bool) -> int:
         traceback.print_exc()
     for message in messages:
         print(f"error: {message}", file=sys.stderr)
-    if not debug:
-        print("(run again with --debug for the traceback)", file=sys.stderr)
     return 2

@@ -58,6 +58,10 @@ class ParameterError(MrdamperError, ValueError):
     """A physical parameter is impossible (negative mass, zero gap, unknown name, NaN)."""
 
 
+class OutputError(MrdamperError, ValueError):
+    """An output path cannot take the reports (a file, the working folder, a folder of other files)."""
+
+
 class UsageError(MrdamperError, ValueError):
     """Command-line options that do not go together."""
 

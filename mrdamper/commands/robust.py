@@ -38,14 +38,27 @@ def _line(r: dict[str, Any]) -> str:
             f"{target:<16} {drives}")
 
 
+def _plural(count: int, word: str) -> str:
+    return f"{count} {word}" if count == 1 else f"{count} {word}s"
+
+
+def _plan_words(plan: dict[str, Any]) -> str:
+    """'400 samples (latin-hypercube, seed 7)', or for a Sobol' design its evaluations and the
+    samples P(PASS) counts."""
+    evaluations, counted = plan["evaluations"], plan["independent"]
+    what = _plural(evaluations, "sample") if counted == evaluations else (
+        f"{_plural(evaluations, 'evaluation')}, {_plural(counted, 'counted sample')}")
+    return f"{what} ({plan['method']}, seed {plan['seed']})"
+
+
 def _warn(data: dict[str, Any]) -> None:
     """On stderr (with --json too): the samples with an ERROR verdict, and the batch functions that failed."""
     s = data["summary"]
     if s["samples_with_errors"]:
         first = s["first_error"]
-        print(f"warning: {s['samples_with_errors']} of {data['plan']['evaluations']} samples have an ERROR verdict, "
-              f"which never passes; the first, sample {first['sample']} ({first['requirement']}): {first['text']}",
-              file=sys.stderr)
+        of = _plural(data["plan"]["evaluations"], "evaluation")
+        print(f"warning: {s['samples_with_errors']} of {of} have an ERROR verdict, which never passes; the first, "
+              f"sample {first['sample']} ({first['requirement']}): {first['text']}", file=sys.stderr)
     for fallback in data["batch_fallbacks"]:
         print(f"warning: the batch function of {fallback['node']} failed on samples that succeed alone (first in "
               f"the batch of sample {fallback['sample']}: {fallback['reason']}); those batches ran one by one",
@@ -54,12 +67,14 @@ def _warn(data: dict[str, Any]) -> None:
 
 def _run(args: argparse.Namespace) -> int:
     from mrdamper.errors import LoadError  # noqa: PLC0415 - keep `mrdamper --help` light
-    from mrdamper.export.robust_report import render_json, write_report  # noqa: PLC0415
+    from mrdamper.atomic import check_replaceable  # noqa: PLC0415
+    from mrdamper.export.robust_report import MAIN_FILE, render_json, write_report  # noqa: PLC0415
     from mrdamper.robust import summary  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
+    check_replaceable(args.out, MAIN_FILE)  # before the study, not after it
 
     def progress(done: int, total: int) -> None:
         if not args.json and sys.stderr.isatty():
@@ -77,12 +92,13 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{'requirement':<16} {'nominal':<12} {'P(PASS)':>8} {'95 % Wilson':<17} {'target':<16} driver")
     for row in data["requirements"]:
         print(_line(row))
-    plan = data["plan"]
-    print(f"{plan['evaluations']} samples ({plan['method']}, seed {plan['seed']}) of {len(data['requirements'])} "
-          f"requirements on {result.where} in {result.seconds:.1f} s; reports in {args.out}")
+    print(f"{_plan_words(data['plan'])} of {len(data['requirements'])} requirements on {result.where} in "
+          f"{result.seconds:.1f} s; reports in {args.out}")
     for row in failed:
+        short = (f"; no {row['samples']} samples can show it, all passing: it needs at least {row['samples_needed']}"
+                 if row["samples"] < row["samples_needed"] else "")
         print(f"target: {row['id']} P(PASS) {row['p_pass']:.4f}, 95 % lower bound {row['interval'][0]:.4f} "
-              f"< {row['target']:g} ({row['target_status']})")
+              f"< {row['target']:g} ({row['target_status']}{short})")
     return 1 if failed else 0
 
 

@@ -52,6 +52,7 @@ def thresholds_on(run: VerificationRun, node_id: str) -> list[tuple[str, float, 
     return lines
 
 
+MAIN_FILE = "traceability.json"  # what marks a folder as an earlier verification's reports
 RENDER_FOLDER = "render"  # inside the run's cache folder: SVGs by renderer, format and DOT text
 
 
@@ -60,12 +61,12 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
     the site shows each requirement's change since ``baseline`` (a loaded traceability.json) when given."""
     data = traceability.matrix(run.project.name, run.project.variant, run.verdicts)
     renders = None if run.cache_folder is None else run.cache_folder / RENDER_FOLDER
-    with atomic.atomic_folder(out) as staging, render.kept_in(renders):
+    with atomic.atomic_folder(out, MAIN_FILE) as staging, render.kept_in(renders):
         for node_id in evidence_nodes(run.evaluation):
             result = run.evaluation.nodes[node_id]
             plot_series(f"{node_id} ({run.project.variant})", result.series, staging / evidence_path(node_id),
                         thresholds=thresholds_on(run, node_id))
-        atomic.write_text(staging / "traceability.json", traceability.render_json(data))
+        atomic.write_text(staging / MAIN_FILE, traceability.render_json(data))
         atomic.write_text(staging / "traceability.md", traceability.render_markdown(data, run.project.coverage))
         atomic.write_text(staging / "traceability.csv", traceability.render_csv(data))
         diagrams = write_diagrams(run.project.model, staging / "diagrams", verdicts=run.verdicts,

@@ -21,6 +21,7 @@ from mrdamper.export.html import COLOURS
 from mrdamper.export.traceability import criterion_label, format_number
 
 HISTOGRAM_FOLDER = "histograms"
+MAIN_FILE = "robustness.json"  # what marks a folder as an earlier study's reports
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
@@ -70,6 +71,21 @@ def histogram_path(requirement_id: str) -> str:
     return f"{HISTOGRAM_FOLDER}/{requirement_id}.png"
 
 
+def histogram_bars(hist: dict[str, list[float]], marks: list[float]
+                   ) -> tuple[list[float], list[int], list[float], str | None]:
+    """The bars of a histogram drawn on an axis that also shows ``marks`` (thresholds, nominal):
+    (left edges, heights, widths, legend label). Values spread over less than 1 % of that axis
+    (a value the study does not move, next to distant thresholds) become one bar 1 % of the
+    axis wide, labelled with their range, where their own bins would be too thin to see."""
+    edges, counts = hist["edges"], hist["counts"]
+    span = max([edges[-1], *marks]) - min([edges[0], *marks])
+    if edges[-1] - edges[0] >= 0.01 * span:
+        return edges[:-1], counts, [b - a for a, b in zip(edges[:-1], edges[1:], strict=True)], None
+    middle = 0.5 * (edges[0] + edges[-1])
+    return ([middle - 0.005 * span], [sum(counts)], [0.01 * span],
+            f"{sum(counts)} samples in [{edges[0]:.6g}, {edges[-1]:.6g}]")
+
+
 def render_histogram(row: dict[str, Any]) -> bytes:
     """PNG of a requirement's value histogram with its thresholds (red, dashed) and its nominal
     value (black, dotted)."""
@@ -80,13 +96,15 @@ def render_histogram(row: dict[str, Any]) -> bytes:
     figure = Figure(figsize=(4.8, 2.6), dpi=80)
     FigureCanvasAgg(figure)
     axes = figure.add_subplot()
-    edges, counts = hist["edges"], hist["counts"]
-    widths = [b - a for a, b in zip(edges[:-1], edges[1:], strict=True)]
-    axes.bar(edges[:-1], counts, width=widths, align="edge", color="#1f77b4", edgecolor="white", linewidth=0.4)
+    marks = [*row["thresholds"], *([] if row["nominal"]["value"] is None else [row["nominal"]["value"]])]
+    left, heights, widths, label = histogram_bars(hist, marks)
+    axes.bar(left, heights, width=widths, align="edge", color="#1f77b4", edgecolor="white", linewidth=0.4,
+             label=label)
     if row["nominal"]["value"] is not None:
         axes.axvline(row["nominal"]["value"], color="black", linestyle=":", linewidth=1.4, label="nominal")
-    for threshold in row["thresholds"]:
-        axes.axvline(threshold, color=COLOURS["FAIL"], linestyle="--", linewidth=1.2, label="threshold")
+    for k, threshold in enumerate(row["thresholds"]):
+        axes.axvline(threshold, color=COLOURS["FAIL"], linestyle="--", linewidth=1.2,
+                     label="threshold" if k == 0 else "_threshold")  # one legend entry for a range's two
     if row["thresholds"] or row["nominal"]["value"] is not None:
         axes.legend(fontsize=6, loc="upper right", frameon=False)
     axes.set_xlabel(f"{row['criterion']}" if row["criterion"] else row["id"], fontsize=7)
@@ -244,11 +262,11 @@ def render_html(data: dict[str, Any]) -> str:
 
 
 def write_report(data: dict[str, Any], out: Path) -> list[Path]:
-    """Write robustness.json, .csv, .html and the histograms into ``out`` (replaced whole); the
-    files written, relative to ``out``."""
+    """Write robustness.json, .csv, .html and the histograms into ``out`` (replaced whole, when it
+    is new, empty or an earlier study's reports); the files written, relative to ``out``."""
     written: list[Path] = []
-    with atomic_folder(out) as staging:
-        for name, text in (("robustness.json", render_json(data)), ("robustness.csv", render_csv(data)),
+    with atomic_folder(out, MAIN_FILE) as staging:
+        for name, text in ((MAIN_FILE, render_json(data)), ("robustness.csv", render_csv(data)),
                            ("robustness.html", render_html(data))):
             write_text(staging / name, text)
             written.append(Path(name))
@@ -259,5 +277,5 @@ def write_report(data: dict[str, Any], out: Path) -> list[Path]:
     return written
 
 
-__all__ = ["CSV_COLUMNS", "describe_driver", "histogram_path", "render_csv", "render_html", "render_histogram",
-           "render_json", "write_report"]
+__all__ = ["CSV_COLUMNS", "MAIN_FILE", "describe_driver", "histogram_bars", "histogram_path", "render_csv",
+           "render_html", "render_histogram", "render_json", "write_report"]

@@ -132,9 +132,15 @@ class BatchResult:
 
 
 @functools.lru_cache(maxsize=4)
+def loaded(root: str | None, variant: str | None) -> Project:
+    """The project loaded once per process (cached), not yet evaluated."""
+    return load_project(Path(root) if root is not None else None, variant)
+
+
+@functools.lru_cache(maxsize=4)
 def nominal(root: str | None, variant: str | None) -> Nominal:
     """The project loaded and evaluated once per process (cached)."""
-    project = load_project(Path(root) if root is not None else None, variant)
+    project = loaded(root, variant)
     cache = ResultStore()
     evaluation = Evaluator(cache=cache).evaluate(project.model)  # type: ignore[arg-type]
     return Nominal(project, evaluation, judge(project.model, evaluation), cache)
@@ -205,4 +211,4 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache",
-           "evaluate_batch", "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]
+           "evaluate_batch", "loaded", "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]

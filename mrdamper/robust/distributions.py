@@ -84,7 +84,7 @@ class Uniform:
     def __post_init__(self) -> None:
         finite("low", self.low)
         if not finite("high", self.high) > self.low:
-            raise ParameterError(f"must exceed low ({self.low!r}), got {self.high!r}", element="high")
+            raise ParameterError(f"must exceed low ({self.low:.6g}), got {self.high:.6g}", element="high")
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
         """Inverse CDF low + (high - low) u, in the value's unit."""
@@ -154,9 +154,12 @@ class TruncatedNormal:
         positive("sigma", self.sigma)
         finite("low", self.low)
         finite("high", self.high)
-        if not self.low < self.loc < self.high:
-            raise ParameterError(f"the truncation [{self.low!r}, {self.high!r}] must contain the mean {self.loc!r}",
+        if not self.low < self.high:
+            raise ParameterError(f"must be below high, got low {self.low:.6g} and high {self.high:.6g}",
                                  element="low")
+        if not self.low < self.loc < self.high:
+            raise ParameterError(f"the truncation [{self.low:.6g}, {self.high:.6g}] must contain the centre "
+                                 f"{self.loc:.6g}", element="low")
 
     def _frozen(self):  # noqa: ANN202 - a scipy frozen distribution
         a, b = (self.low - self.loc) / self.sigma, (self.high - self.loc) / self.sigma
@@ -196,8 +199,8 @@ class CoilHeating:
         positive("coefficient", self.coefficient_per_k)
         non_negative("temperature_rise", self.rise_low_k)
         if not finite("temperature_rise", self.rise_high_k) >= self.rise_low_k:
-            raise ParameterError(f"must be [low, high] with low <= high, got [{self.rise_low_k!r}, "
-                                 f"{self.rise_high_k!r}]", element="temperature_rise")
+            raise ParameterError(f"must be [low, high] with low <= high, got [{self.rise_low_k:.6g}, "
+                                 f"{self.rise_high_k:.6g}]", element="temperature_rise")
 
     def ppf(self, u: np.ndarray) -> np.ndarray:
         """Current I_nom / (1 + alpha dT) with dT = rise_high - (rise_high - rise_low) u (K), so

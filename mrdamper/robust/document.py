@@ -31,7 +31,7 @@ import difflib
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import numpy as np
 from pydantic import Field
@@ -95,19 +95,24 @@ class InputSpec(Strict):
     coefficient: Raw | None = None
 
 
+#: A number as YAML writes one: '8' (a string) and true (a bool) are refused, an integer is a float.
+Count = Annotated[int, Field(strict=True)]
+Number = Annotated[float, Field(strict=True)]
+
+
 class PlanSpec(Strict):
     """The ``plan:`` section as written: sampling method, sample count, seed, samples per task."""
     method: Literal["monte-carlo", "latin-hypercube", "sobol"] = "latin-hypercube"
-    samples: int = Field(gt=0)
-    seed: int = Field(ge=0)
-    batch: int = Field(default=8, gt=0)
+    samples: Count = Field(gt=0)
+    seed: Count = Field(ge=0)
+    batch: Count = Field(default=8, gt=0)
 
 
 class CorrelationSpec(Strict):
     """One ``correlations:`` entry as written: two input paths, the correlation rho in [-1, 1]
     of their Gaussian copula (dimensionless) and its source."""
     inputs: list[str] = Field(min_length=2, max_length=2)
-    rho: float = Field(ge=-1.0, le=1.0)
+    rho: Number = Field(ge=-1.0, le=1.0)
     source: str = Field(min_length=1)
 
 
@@ -119,7 +124,7 @@ class StudyDocument(Strict):
     inputs: dict[str, InputSpec] = Field(min_length=1)
     correlations: list[CorrelationSpec] = Field(default_factory=list)
     hold: list[str] = Field(default_factory=list)
-    targets: dict[str, float] = Field(default_factory=dict)
+    targets: dict[str, Number] = Field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -146,14 +151,25 @@ class StudyInput:
     source: str
     file: str
     line: int | None
+    key_lines: dict[str, int | None] = field(default_factory=dict, compare=False)  # where each key is written
 
     def marginal(self, nominal: float) -> dist.Distribution:
         """The distribution centred on ``mean`` if given, else on ``nominal`` (the variant's
-        value in :attr:`unit`); LoadError at the input's line if it is impossible."""
+        value in :attr:`unit`); LoadError at the line of the key at fault (else the input's)
+        if it is impossible, its numbers in :attr:`unit`."""
         try:
             return _marginal(self, nominal)
         except ParameterError as err:
-            raise LoadError(f"{self.path}: {err.element}: {err.message}", file=self.file, line=self.line) from None
+            centred = err.element in ("mean", "sigma", "low", "high")  # numbers in the value's unit
+            unit = f" (in {self.unit})" if centred and self.unit.strip() not in ("", "1") else ""
+            raise LoadError(f"{self.path}: {err.element}: {err.message}{unit}", file=self.file,
+                            line=self._line_of(err.element)) from None
+
+    def _line_of(self, element: str | None) -> int | None:
+        """The line of the key a distribution's parameter ``element`` comes from."""
+        written = {"sigma": SPREADS, "low": ("low", "within"), "high": ("high", "within")}.get(element or "",
+                                                                                          (element,))
+        return next((self.key_lines[k] for k in written if self.key_lines.get(k) is not None), self.line)
 
 
 @dataclass(frozen=True)
@@ -180,8 +196,10 @@ class Study:
         plan = replace(self.plan, samples=self.plan.samples if samples is None else samples,
                        seed=self.plan.seed if seed is None else seed,
                        method=self.plan.method if method is None else method)
-        if plan.samples <= 0 or plan.seed < 0:
-            raise LoadError(f"samples must be positive and seed non-negative, got {plan.samples} and {plan.seed}")
+        if plan.samples <= 0:
+            raise LoadError(f"--samples must be positive, got {plan.samples}")
+        if plan.seed < 0:
+            raise LoadError(f"--seed must be non-negative, got {plan.seed}")
         if plan.method not in PLANS:
             raise LoadError(f"unknown sampling method {plan.method!r}; choose one of {', '.join(PLANS)}")
         return replace(self, plan=plan)
@@ -234,13 +252,13 @@ def _input(path: str, spec: InputSpec, model: SystemModel, file: Path, lines: Li
                             ("inputs", path, stray[0])))
     _check_shape(path, spec.distribution, given, file, line)
     numbers: dict[str, float | tuple[float, float]] = {}
+    key_lines = {key: lines.line_of(("inputs", path, key)) for key in sorted(given)}
     for key in sorted(given):
-        key_line = lines.line_of(("inputs", path, key))
         try:
             numbers[key] = _number(key, getattr(spec, key), prop.unit)
         except (UnitError, ParameterError) as err:
-            raise LoadError(f"inputs: {path}: {key}: {err.message}", file=file, line=key_line) from None
-    return StudyInput(path, prop.unit, spec.distribution, numbers, spec.source, str(file), line)
+            raise LoadError(f"inputs: {path}: {key}: {err.message}", file=file, line=key_lines[key]) from None
+    return StudyInput(path, prop.unit, spec.distribution, numbers, spec.source, str(file), line, key_lines)
 
 
 def _check_shape(path: str, kind: str, given: set[str], file: Path, line: int | None) -> None:
@@ -262,6 +280,8 @@ def _check_shape(path: str, kind: str, given: set[str], file: Path, line: int | 
 def _number(key: str, raw: Raw | list[Raw], unit: str) -> float | tuple[float, float]:
     """A YAML number of an input in the unit its key asks for (UnitError/ParameterError if not)."""
     if key == "within":
+        if not is_finite_number(raw) or not float(raw) > 0.0:  # type: ignore[arg-type]
+            raise ParameterError(f"must be a finite, positive number of sigmas, got {raw!r}")
         return float(raw)  # type: ignore[arg-type]
     if key == "temperature_rise":
         low, high = (_quantity(r, "K", key) for r in raw)  # type: ignore[union-attr]
@@ -325,9 +345,10 @@ def _check_targets(doc: StudyDocument, model: SystemModel, file: Path, lines: Li
             hint = difflib.get_close_matches(rid, ids, n=1, cutoff=0.75)
             also = f" (did you mean {hint[0]!r}?)" if hint else ""
             problems.append(LoadError(f"targets: no requirement {rid!r}{also}", file=file, line=line))
-        elif not 0.0 < target <= 1.0:
-            problems.append(LoadError(f"targets: {rid}: a probability in (0, 1], got {target!r}", file=file,
-                                      line=line))
+        elif not 0.0 < target < 1.0:
+            # a Wilson lower bound is below 1 for any count (n / (n + z^2) at n of n): 1 is never shown
+            problems.append(LoadError(f"targets: {rid}: a probability in (0, 1), got {target!r} (no number of "
+                                      "samples shows P = 1; ask for 0.999 or the like)", file=file, line=line))
 
 
 def _check_held(doc: StudyDocument, model: SystemModel, sampled: list[str], file: Path, lines: LineIndex,

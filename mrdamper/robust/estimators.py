@@ -18,13 +18,15 @@ and the input that drives a requirement (Sobol' indices or rank correlation).
 
 from __future__ import annotations
 
+import importlib
 import math
 from collections.abc import Sequence
+from types import ModuleType
 
 import numpy as np
 from scipy import stats
 
-from mrdamper.errors import ParameterError
+from mrdamper.errors import ParameterError, UsageError
 from mrdamper.solvers._checks import count, in_range
 
 #: Two-sided 95 % normal quantile, Phi^-1(0.975).
@@ -33,6 +35,15 @@ QUANTILES: tuple[float, ...] = (0.05, 0.5, 0.95)
 #: Random reorderings of the output in the permutation test of the strongest rank correlation.
 PERMUTATIONS = 999
 _PERMUTATION_CHUNK = 64  # reorderings at a time (memory: chunk x samples floats)
+
+
+def salib(module: str) -> ModuleType:
+    """``SALib.<module>`` (the robust extra), or a UsageError that says how to install it."""
+    try:
+        return importlib.import_module(f"SALib.{module}")
+    except ImportError:
+        raise UsageError("a sobol plan needs SALib, which the robust extra installs: "
+                         "pip install 'mrdamper[robust]'") from None
 
 
 def wilson_interval(passes: int, samples: int, z: float = Z95) -> tuple[float, float]:
@@ -46,6 +57,19 @@ def wilson_interval(passes: int, samples: int, z: float = Z95) -> tuple[float, f
     half = z / denominator * math.sqrt(p * (1.0 - p) / n + z * z / (4 * n * n))
     lower, upper = max(0.0, centre - half), min(1.0, centre + half)
     return (0.0 if k == 0 else lower), (1.0 if k == n else upper)
+
+
+def samples_to_show(target: float, z: float = Z95) -> int:
+    """The fewest samples whose Wilson lower bound can reach ``target`` in (0, 1): all of them
+    passing, n / (n + z^2) >= target, so n >= z^2 target / (1 - target) (381 for 0.99)."""
+    if not 0.0 < target < 1.0:
+        raise ParameterError(f"must lie in (0, 1), got {target!r}", element="target")
+    n = max(1, math.ceil(z * z * target / (1.0 - target)))
+    while n > 1 and wilson_interval(n - 1, n - 1, z)[0] >= target:  # the rounding of the bound itself
+        n -= 1
+    while wilson_interval(n, n, z)[0] < target:
+        n += 1
+    return n
 
 
 def quantiles(values: np.ndarray, levels: Sequence[float] = QUANTILES) -> dict[str, float] | None:
@@ -126,16 +150,18 @@ def _centred_ranks(columns: np.ndarray) -> np.ndarray:
 def sobol_indices(output: np.ndarray, dims: int, seed: int) -> dict[str, list[float]]:
     """First-order and total Sobol' indices (``S1``, ``ST``) with their 95 % bootstrap half-widths
     (``S1_conf``, ``ST_conf``) of an output over a Saltelli design of ``dims`` inputs, rows in the
-    order of :func:`mrdamper.robust.sampling.unit_design`."""
-    from SALib.analyze import sobol  # noqa: PLC0415 - optional extra, heavy import
-
+    order of :func:`mrdamper.robust.sampling.unit_design`. The bootstrap is seeded with ``seed``
+    (0 included: SALib seeds only a truthy ``seed`` and takes NumPy's global state otherwise, so it
+    is given a generator, which for a non-zero seed draws what the integer would)."""
+    sobol = salib("analyze.sobol")  # optional extra, heavy import
     if output.shape[0] % (dims + 2) != 0:
         raise ParameterError(f"needs N ({dims} + 2) outputs, got {output.shape[0]}", element="output")
     problem = {"num_vars": dims, "names": [f"x{i}" for i in range(dims)], "bounds": [[0.0, 1.0]] * dims}
     found = sobol.analyze(problem, np.asarray(output, float), calc_second_order=False, num_resamples=200,
-                          conf_level=0.95, print_to_console=False, seed=seed)
+                          conf_level=0.95, print_to_console=False,
+                          seed=np.random.default_rng(seed))
     return {key: [float(v) for v in found[key]] for key in ("S1", "S1_conf", "ST", "ST_conf")}
 
 
-__all__ = ["PERMUTATIONS", "QUANTILES", "Z95", "histogram", "quantiles", "rank_correlations", "sobol_indices",
-           "strongest_rank_correlation_p", "varies", "wilson_interval"]
+__all__ = ["PERMUTATIONS", "QUANTILES", "Z95", "histogram", "quantiles", "rank_correlations", "salib",
+           "samples_to_show", "sobol_indices", "strongest_rank_correlation_p", "varies", "wilson_interval"]

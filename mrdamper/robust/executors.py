@@ -33,6 +33,10 @@ from __future__ import annotations
 import contextlib
 import logging
 import os
+import signal
+import socket
+import threading
+import urllib.parse
 import uuid
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
@@ -45,6 +49,8 @@ SERIAL = "serial"
 RETRIES = 2
 #: Seconds to wait for a remote scheduler to answer.
 CONNECT_TIMEOUT_S = 20
+#: Seconds to wait for a remote scheduler to have a worker.
+WORKER_TIMEOUT_S = 30
 #: Environment of the local cluster's worker processes: one thread for BLAS, OpenMP and numba.
 SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1",
                    "NUMBA_NUM_THREADS": "1"}
@@ -84,12 +90,35 @@ def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, wor
     if scheduler is None:
         with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
             return _on_client(client, tasks, report)
+    _probe(scheduler)
     try:
         client = distributed.Client(scheduler, timeout=f"{CONNECT_TIMEOUT_S}s")
     except (OSError, TimeoutError, ValueError) as err:
         raise ClusterError(f"cannot reach the Dask scheduler at {scheduler}: {err}") from None
     with client:
+        try:
+            client.wait_for_workers(1, timeout=WORKER_TIMEOUT_S)
+        except TimeoutError:
+            raise ClusterError(f"the Dask scheduler at {scheduler} has no worker (waited {WORKER_TIMEOUT_S} s); "
+                               f"start one with: dask worker {scheduler}") from None
         return _on_client(client, tasks, report)
+
+
+def _probe(scheduler: str) -> None:
+    """ClusterError at once when nothing listens at a ``tcp://host:port`` address (Dask's client
+    would retry a refused connection for its whole timeout); other addresses are left to Dask."""
+    parts = urllib.parse.urlsplit(scheduler)
+    try:
+        host, port = parts.hostname, parts.port
+    except ValueError:  # a port that is not a number: Dask says so
+        return
+    if parts.scheme != "tcp" or host is None or port is None:
+        return
+    try:
+        with socket.create_connection((host, port), timeout=CONNECT_TIMEOUT_S):
+            pass
+    except OSError as err:
+        raise ClusterError(f"cannot reach the Dask scheduler at {scheduler}: {err.strerror or err}") from None
 
 
 @contextlib.contextmanager
@@ -103,10 +132,28 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     count = workers or os.cpu_count() or 1
     # ":0": the scheduler's HTTP server (which runs even without a dashboard) on a free port, so
     # that two studies, or a study and a test, can run on one machine (None means port 8787)
-    with dask.config.set({DROPPED_DASK_SETTING: None}), distributed.LocalCluster(
-            n_workers=count, threads_per_worker=1, processes=True, dashboard_address=":0", silence_logs=logging.ERROR,
-            env=SINGLE_THREADED) as cluster:
-        yield cluster
+    with dask.config.set({DROPPED_DASK_SETTING: None}):
+        with _workers_ignore_ctrl_c():
+            cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                                               dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED)
+        with cluster:
+            yield cluster
+
+
+@contextlib.contextmanager
+def _workers_ignore_ctrl_c() -> Iterator[None]:
+    """SIGINT ignored while the local cluster starts its worker processes, which inherit that (an
+    ignored signal stays ignored in a child): a Ctrl-C reaches the whole process group, and only
+    the command itself should handle it, closing the cluster, rather than every worker printing
+    its traceback. The command's own handler is put back once the workers are up."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:
@@ -154,5 +201,5 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
     return results  # type: ignore[return-value]
 
 
-__all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED", "ClusterError",
-           "describe", "evaluate_on_worker", "local_cluster", "run_batches"]
+__all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED", "WORKER_TIMEOUT_S",
+           "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "run_batches"]

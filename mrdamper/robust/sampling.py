@@ -3,15 +3,17 @@
 Plans (``plan.method`` of a study):
 
 - ``monte-carlo``: independent uniform points from ``numpy.random.default_rng(seed)``;
-- ``latin-hypercube``: ``scipy.stats.qmc.LatinHypercube`` (one point per stratum of every axis);
+- ``latin-hypercube``: ``scipy.stats.qmc.LatinHypercube`` (one point per stratum of every axis,
+  correlated inputs included: see :func:`correlate`);
 - ``sobol``: the cross-sampling design of Saltelli (2002) on a scrambled Sobol' sequence
   (``SALib.sample.sobol``, which draws it with ``scipy.stats.qmc.Sobol``): base matrices A and B
   of N rows and, for each input i, A with column i from B. N is the largest power of two with
-  N (d + 2) <= samples. The A and B rows are independent draws of the joint distribution (they
+  N (d + 2) <= samples. The A and B rows are the counted samples of the joint distribution (they
   give P(PASS) and the quantiles); every row feeds the Sobol' indices.
 
 Correlated inputs follow a Gaussian copula: z = Phi^-1(u), z' = L z with L L^T the correlation
-matrix, u' = Phi(z'); each input is then its marginal's inverse CDF at u'. With correlation the
+matrix, u' = Phi(z') (on a Latin hypercube, the column's own points in the order of z'); each input
+is then its marginal's inverse CDF at u'. With correlation the
 Sobol' indices belong to the independent coordinates u, the first input of a correlated pair
 carrying the shared part.
 """
@@ -27,6 +29,7 @@ from scipy.stats import qmc
 
 from mrdamper.errors import ParameterError
 from mrdamper.robust.distributions import Distribution
+from mrdamper.robust.estimators import salib
 from mrdamper.solvers._checks import choice, count
 
 PLANS: tuple[str, ...] = ("monte-carlo", "latin-hypercube", "sobol")
@@ -36,7 +39,8 @@ EDGE = 2.0**-53
 
 @dataclass(frozen=True)
 class UnitDesign:
-    """Points in the unit cube (rows) and which rows are independent draws of the joint law."""
+    """Points in the unit cube (rows) and which rows are the counted draws of the joint law (every
+    row, or a Sobol' design's A and B rows; only Monte Carlo rows are independent)."""
 
     points: np.ndarray  # (n, d) in (0, 1)
     independent: np.ndarray  # row indices: every row, or the A and B rows of a Sobol' design
@@ -66,8 +70,7 @@ def unit_design(method: str, samples: int, dims: int, seed: int) -> UnitDesign:
     if method == "latin-hypercube":
         points = qmc.LatinHypercube(d=dims, rng=seed).random(samples)
         return UnitDesign(_inside(points), np.arange(samples), method)
-    from SALib.sample import sobol as saltelli  # noqa: PLC0415 - optional extra, heavy import
-
+    saltelli = salib("sample.sobol")  # optional extra, heavy import
     base = sobol_base(samples, dims)
     problem = {"num_vars": dims, "names": [f"x{i}" for i in range(dims)], "bounds": [[0.0, 1.0]] * dims}
     points = saltelli.sample(problem, base, calc_second_order=False, scramble=True, seed=seed)
@@ -95,13 +98,24 @@ def correlation_factor(matrix: np.ndarray) -> np.ndarray:
                              element="correlations") from None
 
 
-def correlate(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """Unit points with the rank dependence of a Gaussian copula of correlation ``matrix``
-    (the identity returns the points unchanged, keeping a Latin hypercube's strata exact)."""
+def correlate(points: np.ndarray, matrix: np.ndarray, *, keep_strata: bool = False) -> np.ndarray:
+    """Unit points with the dependence of a Gaussian copula of correlation ``matrix``: ``matrix``
+    is the correlation of the normal scores Phi^-1(u), so the Pearson correlation of normal
+    marginals; other marginals get the copula's rank correlation (6/pi) asin(rho/2), and a Pearson
+    correlation that depends on their shape. The identity returns the points unchanged.
+
+    ``keep_strata`` (a Latin hypercube): each column keeps its own values, one per stratum, put
+    in the order of the correlated scores' ranks (the restricted pairing of Iman and Conover,
+    1982), so the rank dependence is the copula's and every stratum still holds one point; the
+    first input of a correlated pair keeps its column as it was."""
     if np.array_equal(matrix, np.eye(matrix.shape[0])):
         return points
     factor = correlation_factor(matrix)
-    return _inside(special.ndtr(special.ndtri(points) @ factor.T))
+    scores = special.ndtri(points) @ factor.T
+    if keep_strata:
+        ranks = np.argsort(np.argsort(scores, axis=0, kind="stable"), axis=0, kind="stable")
+        return np.take_along_axis(np.sort(points, axis=0), ranks, axis=0)
+    return _inside(special.ndtr(scores))
 
 
 def draw(points: np.ndarray, marginals: Sequence[Distribution]) -> np.ndarray:

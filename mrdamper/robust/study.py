@@ -20,6 +20,7 @@ from mrdamper.robust.batch import (
     BatchResult,
     BatchTask,
     Nominal,
+    loaded,
     nominal,
     nominal_overrides,
 )
@@ -66,7 +67,7 @@ def draw_inputs(study: Study, nominal_inputs: dict[str, float]) -> tuple[list[Di
     marginals = [spec.marginal(nominal_inputs[spec.path]) for spec in study.inputs]
     plan = study.plan
     design = sampling.unit_design(plan.method, plan.samples, len(marginals), plan.seed)
-    points = sampling.correlate(design.points, study.correlation)
+    points = sampling.correlate(design.points, study.correlation, keep_strata=design.method == "latin-hypercube")
     return marginals, design, sampling.draw(points, marginals)
 
 
@@ -110,10 +111,10 @@ def run_study(root: Path | None = None, variant: str | None = None, *, study_fil
     processes) or the address of a Dask scheduler."""
     started = time.perf_counter()
     key = None if root is None else str(Path(root).resolve())
+    project = loaded(key, variant)  # the study is checked before the model is evaluated
+    study = load_study(study_file or study_path(project.root), project.model).with_plan(samples=samples, seed=seed,
+                                                                                        method=method)
     base = nominal(key, variant)
-    model = base.project.model
-    study = load_study(study_file or study_path(base.project.root), model).with_plan(samples=samples, seed=seed,
-                                                                                         method=method)
     centre = nominal_overrides(base, study.paths)
     marginals, design, inputs = draw_inputs(study, centre)
     tasks = batches(key, variant, study, inputs)

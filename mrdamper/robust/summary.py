@@ -4,7 +4,8 @@ Per requirement: nominal verdict, the number of samples that PASS, FAIL, ERROR o
 NOT-VERIFIED, P(PASS) with its 95 % Wilson interval (for a requirement with derived children
 also the probability that its own criterion holds, children apart), the quantiles and a histogram of value and
 margin (criterion units), the probability target and whether it is met (the Wilson lower bound
-reaches it), and the input that drives the requirement most. The statistics use the independent
+reaches it) with the fewest samples that could show it (all of them passing), and the input that
+drives the requirement most. The statistics use the independent
 samples (every sample, or the A and B rows of a Sobol' design); the Sobol' indices use every row.
 The sensitivity is computed on the margin when every sample has a finite one, otherwise on the
 pass indicator (1 PASS, 0 otherwise), and the data say which. The input of the largest index is
@@ -119,6 +120,7 @@ def _requirement(result: StudyResult, column: int, verdict: Verdict, requirement
         "errors": int(np.sum(status == _ERROR)), "not_verified": int(np.sum(status == _NOT_VERIFIED)),
         "p_pass": p_pass, "interval": [lower, upper], "own_criterion": own,
         "target": target, "target_status": target_status(target, p_pass, lower),
+        "samples_needed": None if target is None else estimators.samples_to_show(target),
         "value_quantiles": estimators.quantiles(values), "margin_quantiles": estimators.quantiles(margins),
         "histogram": estimators.histogram(values),
         "sensitivity": _sensitivity(result, column),
@@ -147,11 +149,12 @@ def _relative(file: str, root: Path) -> str:
     return str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
 
 
-def _first_error(rows: list[dict[str, Any]]) -> dict[str, Any] | None:
-    """The earliest message of a requirement with an ERROR sample, and whose: a requirement judged
+def _first_error(rows: list[dict[str, Any]], erring: set[str]) -> dict[str, Any] | None:
+    """The earliest message of a requirement with an ERROR in some evaluation (``erring``: on a
+    Sobol' plan an AB row too, which its ``errors`` does not count), and whose: a requirement judged
     on its own value before one whose message only names its derived requirements."""
     found = [(r["message"]["sample"], bool(r["children"]), r["id"], r["message"]["text"])
-             for r in rows if r["errors"] and r["message"]]
+             for r in rows if r["id"] in erring and r["message"]]
     if not found:
         return None
     sample, _, rid, text = min(found)
@@ -165,6 +168,8 @@ def build(result: StudyResult) -> dict[str, Any]:
     rows = [_requirement(result, j, v, requirements[v.id]) for j, v in enumerate(result.nominal.verdicts)]
     plan = result.study.plan
     targeted = [r for r in rows if r["target"] is not None]
+    erring = np.any(result.statuses == _ERROR, axis=0)
+    erring_ids = {rid for rid, erred in zip(result.requirement_ids, erring, strict=True) if erred}
     return {
         "project": project.name, "variant": project.variant, "study": result.study.name,
         "study_file": _relative(result.study.file, project.root), "doc": result.study.doc,
@@ -178,7 +183,7 @@ def build(result: StudyResult) -> dict[str, Any]:
                             for node, (index, reason) in sorted(result.fallbacks.items())],
         "summary": {"requirements": len(rows), "targets": len(targeted),
                     "samples_with_errors": int(np.sum(np.any(result.statuses == _ERROR, axis=1))),
-                    "first_error": _first_error(rows),
+                    "first_error": _first_error(rows, erring_ids),
                     "met": sum(r["target_status"] == MET for r in targeted),
                     "missed": sum(r["target_status"] == MISSED for r in targeted),
                     "unproven": sum(r["target_status"] == UNPROVEN for r in targeted)},

@@ -75,3 +75,65 @@ def test_the_reports_get_the_permissions_of_the_umask(springmass: Path, tmp_path
     folders = [out, *(p for p in out.rglob("*") if p.is_dir())]
     assert files and {p.stat().st_mode & 0o777 for p in files} == {atomic.FILE_MODE}
     assert {p.stat().st_mode & 0o777 for p in folders} == {atomic.FOLDER_MODE}
+
+
+def test_a_folder_of_other_files_is_refused_before_the_run(springmass: Path, tmp_path: Path, capsys):
+    out = tmp_path / "build"
+    (out / "verify").mkdir(parents=True)
+    (out / "notes.txt").write_text("mine")
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert err == (f"error: {out}: holds other files and no traceability.json of an earlier report; the reports "
+                   "replace their folder whole, which would delete them: give a new or empty folder\n")
+    assert (out / "notes.txt").read_text() == "mine" and (out / "verify").is_dir()
+
+
+def test_a_file_and_the_working_folder_are_refused(springmass: Path, tmp_path: Path, monkeypatch, capsys):
+    (tmp_path / "a.txt").write_text("precious")
+    assert main(["verify", "--project", str(springmass), "--out", str(tmp_path / "a.txt")]) == 2
+    assert "exists and is not a folder" in capsys.readouterr().err
+    monkeypatch.chdir(tmp_path)
+    for out in (".", str(tmp_path.parent)):
+        assert main(["verify", "--project", str(springmass), "--out", out]) == 2
+        assert "is the working folder or holds it" in capsys.readouterr().err
+    assert (tmp_path / "a.txt").read_text() == "precious"
+
+
+def test_an_empty_folder_and_an_earlier_report_are_replaced(springmass: Path, tmp_path: Path):
+    out = tmp_path / "out"
+    out.mkdir()
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
+    (out / "stale.txt").write_text("an earlier report's extra file")  # a report folder is the tool's own
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
+    assert (out / "traceability.json").is_file() and not (out / "stale.txt").exists()
+
+
+def test_atomic_folder_checks_its_target_when_given_a_marker(tmp_path: Path):
+    (tmp_path / "out").mkdir()
+    (tmp_path / "out" / "other.txt").write_text("x")
+    with pytest.raises(atomic.OutputError, match="holds other files and no report.json"), \
+            atomic.atomic_folder(tmp_path / "out", "report.json"):
+        pass
+    assert (tmp_path / "out" / "other.txt").read_text() == "x"
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no staging folder was made
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+@pytest.mark.parametrize(("sent", "code", "word"), [(signal.SIGTERM, 143, "terminated"),
+                                                    (signal.SIGINT, 130, "interrupted")])
+def test_a_signal_half_way_leaves_the_previous_reports_and_no_staging(springmass: Path, tmp_path: Path,
+                                                                      sent: int, code: int, word: str):
+    out = tmp_path / "out"
+    before = _first_reports(springmass, out)
+    script = (
+        "import os, signal, sys, time\n"
+        "from mrdamper.export import report_set\n"
+        f"report_set.render_junit = lambda data: (os.kill(os.getpid(), {int(sent)}), time.sleep(5), '')[2]\n"
+        "from mrdamper.cli import main\n"
+        f"sys.exit(main(['verify', '--project', {str(springmass)!r}, '--out', {str(out)!r}]))\n"
+    )
+    stopped = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=300, check=False)
+    assert stopped.returncode == code, stopped.stderr.decode()[-2000:]
+    assert stopped.stderr.decode().endswith(f"error: {word}; nothing was left half-written\n")
+    assert _snapshot(out) == before
+    assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".out.")) == []

@@ -98,3 +98,29 @@ def test_a_worker_killed_mid_study_is_replaced_and_every_sample_counted_once(lin
     assert result.statuses.shape == (40, 3)
     for name in ("inputs", "statuses", "values", "margins"):
         assert np.array_equal(getattr(serial, name), getattr(result, name), equal_nan=True), name
+
+
+@pytest.mark.slow
+def test_ctrl_c_stops_a_local_cluster_study_with_one_line_and_no_worker_left(linear_project: Path,
+                                                                            tmp_path: Path) -> None:
+    psutil = pytest.importorskip("psutil")
+    out = tmp_path / "out"
+    command = [str(Path(sys.executable).parent / "mrdamper"), "robust", "--project", str(linear_project),
+               "--variant", "slow", "--samples", "2000", "--workers", "2", "--out", str(out)]
+    study = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, start_new_session=True)
+    try:
+        parent = psutil.Process(study.pid)
+        deadline = time.monotonic() + STARTUP_S
+        while len(parent.children(recursive=True)) < 3 and time.monotonic() < deadline:  # 2 workers + a tracker
+            time.sleep(0.2)
+        time.sleep(3.0)  # the workers have started their batches
+        workers = parent.children(recursive=True)
+        os.killpg(study.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
+        _, err = study.communicate(timeout=60)
+    finally:
+        _stop(study)
+    assert study.returncode == 130
+    assert err.decode() == "error: interrupted; nothing was left half-written\n"
+    assert not out.exists()
+    _, alive = psutil.wait_procs(workers, timeout=20)
+    assert alive == []

@@ -31,12 +31,28 @@ def _run(project: Path, out: Path, capsys: pytest.CaptureFixture) -> tuple[int, 
     ("  Part.x:\n    distribution: normal\n    sigma: 1 mm\n    low: 2 mm\n    source: s\n", 7,
      "does not take low"),
     ("  Part.label: {distribution: normal, sigma: 1 mm, source: s}\n", 4, "is a text value"),
+    ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    low: 1.8 mm\n    high: 1.7 mm\n"
+     "    source: s\n", 7, "Part.x: low: must be below high, got low 1.8 and high 1.7 (in mm)"),
+    ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    low: 11 mm\n    high: 12 mm\n"
+     "    source: s\n", 7, "the truncation [11, 12] must contain the centre 10 (in mm)"),
+    ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: .inf\n    source: s\n", 7,
+     "within: must be a finite, positive number of sigmas"),
+    ("  Part.x:\n    distribution: normal\n    mean: 0 mm\n    relative_sigma: 5 %\n    source: s\n", 7,
+     "sigma: must be positive"),
+    ("  Part.y:\n    distribution: coil-heating\n    coefficient: 0.004 1/K\n    temperature_rise: [60 K, 0 K]\n"
+     "    source: s\n", 7, "temperature_rise: must be [low, high] with low <= high, got [60, 0]"),
 ])
 def test_a_bad_input_exits_2_naming_its_file_and_line(linear_project: Path, tmp_path: Path, write_study,
                                                       capsys: pytest.CaptureFixture, inputs: str, line: int,
                                                       message: str) -> None:
-    path = write_study(linear_project, f"study: bad\n{PLAN}inputs:\n{inputs}")
-    code, errors = _run(linear_project, tmp_path / "out", capsys)
+    _assert_refused(linear_project, tmp_path, write_study, capsys, f"{PLAN}inputs:\n{inputs}", line, message)
+
+
+def _assert_refused(project: Path, tmp_path: Path, write_study, capsys: pytest.CaptureFixture,  # noqa: ANN001
+                    text: str, line: int, message: str) -> None:
+    """The study ``study: bad`` + ``text`` exits 2 with ``message`` at ``line`` and writes nothing."""
+    path = write_study(project, f"study: bad\n{text}")
+    code, errors = _run(project, tmp_path / "out", capsys)
     assert code == 2
     assert any(e.startswith(f"error: {path}:{line}: ") and message in e for e in errors), errors
     assert not (tmp_path / "out").exists()
@@ -55,12 +71,14 @@ def test_every_problem_of_a_study_is_reported_at_once(linear_project: Path, tmp_
         targets:
           REQ-L-01: 0.9
           REQ-L-002: 1.5
+          REQ-L-000: 1
     """)
     code, errors = _run(linear_project, tmp_path / "out", capsys)
     assert code == 2
     assert any(f"{path}:7: " in e and "'Part.q' is not one of the study's inputs" in e for e in errors), errors
     assert any(f"{path}:9: " in e and "did you mean 'REQ-L-001'" in e for e in errors), errors
-    assert any(f"{path}:10: " in e and "a probability in (0, 1]" in e for e in errors), errors
+    assert any(f"{path}:10: " in e and "a probability in (0, 1), got 1.5" in e for e in errors), errors
+    assert any(f"{path}:11: " in e and "got 1.0 (no number of samples shows P = 1" in e for e in errors), errors
 
 
 def test_correlations_that_are_not_positive_definite_are_refused(linear_project: Path, tmp_path: Path,
@@ -99,3 +117,27 @@ def test_an_unreachable_scheduler_exits_2(linear_project: Path, tmp_path: Path, 
                  "--samples", "10", "--out", str(tmp_path / "out")])
     assert code == 2
     assert "cannot reach the Dask scheduler at tcp://127.0.0.1:9" in capsys.readouterr().err
+
+
+X_INPUT = "inputs:\n  Part.x: {distribution: normal, sigma: 1 mm, source: s}\n"
+
+
+@pytest.mark.parametrize(("text", "line", "message"), [
+    (f"plan: {{method: monte-carlo, samples: '10', seed: 1}}\n{X_INPUT}", 2, "plan.samples"),
+    (f"plan: {{method: monte-carlo, samples: 10, seed: true}}\n{X_INPUT}", 2, "plan.seed"),
+    (f"{PLAN}{X_INPUT}targets: {{REQ-L-001: true}}\n", 5, "targets.REQ-L-001"),
+])
+def test_a_number_written_as_text_or_bool_is_refused(linear_project: Path, tmp_path: Path, write_study,
+                                                      capsys: pytest.CaptureFixture, text: str, line: int,
+                                                      message: str) -> None:
+    _assert_refused(linear_project, tmp_path, write_study, capsys, text, line, message)
+
+
+def test_a_bad_sample_count_or_seed_on_the_command_line_names_its_option(linear_project: Path, tmp_path: Path,
+                                                                          capsys: pytest.CaptureFixture) -> None:
+    for option, value, message in (("--samples", "-5", "--samples must be positive, got -5"),
+                                   ("--seed", "-1", "--seed must be non-negative, got -1")):
+        code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", option, value,
+                     "--out", str(tmp_path / "out")])
+        assert code == 2
+        assert capsys.readouterr().err == f"error: {message}\n"

@@ -113,6 +113,39 @@ def test_sobol_indices_of_a_linear_function_are_its_variance_shares() -> None:
     assert found["ST"] == pytest.approx([0.2, 0.8], abs=0.03)
 
 
+@pytest.mark.parametrize("seed", [0, 1, 20240613])
+def test_sobol_intervals_are_the_same_for_the_same_seed_zero_included(seed: int) -> None:
+    # SALib seeds its bootstrap only for a truthy seed; seed 0 drew from NumPy's global state
+    design = sampling.unit_design("sobol", 64 * 5, 3, seed=seed)
+    y = design.points[:, 0] + 3 * design.points[:, 1] ** 2
+    np.random.seed(1)
+    first = estimators.sobol_indices(y, 3, seed=seed)
+    np.random.seed(2)  # the global state must not matter
+    assert estimators.sobol_indices(y, 3, seed=seed) == first
+
+
+def test_sobol_intervals_of_a_non_zero_seed_are_salibs_own() -> None:
+    from SALib.analyze import sobol
+
+    design = sampling.unit_design("sobol", 64 * 5, 3, seed=7)
+    y = design.points[:, 0] * design.points[:, 2] + design.points[:, 1]
+    problem = {"num_vars": 3, "names": ["a", "b", "c"], "bounds": [[0.0, 1.0]] * 3}
+    plain = sobol.analyze(problem, y, calc_second_order=False, num_resamples=200, conf_level=0.95, seed=7)
+    found = estimators.sobol_indices(y, 3, seed=7)
+    assert found["ST_conf"] == [float(v) for v in plain["ST_conf"]]
+
+
+@pytest.mark.parametrize("target", [0.5, 0.8, 0.95, 0.99, 0.999])
+def test_samples_to_show_a_target_is_the_fewest_whose_all_pass_bound_reaches_it(target: float) -> None:
+    n = estimators.samples_to_show(target)
+    assert estimators.wilson_interval(n, n)[0] >= target > estimators.wilson_interval(n - 1, n - 1)[0]
+
+
+def test_samples_to_show_refuses_a_target_of_one() -> None:
+    with pytest.raises(ParameterError, match="target"):
+        estimators.samples_to_show(1.0)
+
+
 def test_z95_is_the_normal_quantile() -> None:
     assert estimators.Z95 == pytest.approx(1.959963984540054)
     assert 0.5 * math.erfc(-estimators.Z95 / math.sqrt(2)) == pytest.approx(0.975)

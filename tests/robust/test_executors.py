@@ -12,6 +12,8 @@ import numba
 import numpy as np
 import pytest
 
+from mrdamper.cli import main
+from mrdamper.robust import executors
 from mrdamper.robust.batch import evaluate_batch, nominal, nominal_overrides
 from mrdamper.robust.document import load_study, study_path
 from mrdamper.robust.executors import (
@@ -76,3 +78,30 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
         assert found == {"numba": 1, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
+
+
+def test_a_scheduler_without_workers_is_an_error_not_a_wait(linear_project: Path, tmp_path: Path,
+                                                            monkeypatch: pytest.MonkeyPatch,
+                                                            capsys: pytest.CaptureFixture) -> None:
+    distributed = pytest.importorskip("distributed")
+    monkeypatch.setattr(executors, "WORKER_TIMEOUT_S", 1)
+    with distributed.LocalCluster(n_workers=0, processes=False, dashboard_address=":0") as empty:
+        code = main(["robust", "--project", str(linear_project), "--scheduler", empty.scheduler_address,
+                     "--samples", "10", "--out", str(tmp_path / "out")])
+    assert code == 2
+    err = capsys.readouterr().err
+    assert f"the Dask scheduler at {empty.scheduler_address} has no worker (waited 1 s)" in err
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_refused_connection_is_reported_at_once(linear_project: Path, tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture) -> None:
+    import socket  # noqa: PLC0415
+
+    with socket.socket() as taken:  # a port that was free and is closed again: nothing listens
+        taken.bind(("127.0.0.1", 0))
+        port = taken.getsockname()[1]
+    code = main(["robust", "--project", str(linear_project), "--scheduler", f"tcp://127.0.0.1:{port}",
+                 "--samples", "10", "--out", str(tmp_path / "out")])
+    assert code == 2
+    assert f"cannot reach the Dask scheduler at tcp://127.0.0.1:{port}: Connection refused" in capsys.readouterr().err

@@ -85,6 +85,28 @@ def test_gaussian_copula_gives_the_asked_correlation_of_normal_marginals() -> No
     assert values[:, 1].std() == pytest.approx(2.0, rel=0.03)
 
 
+def test_correlated_latin_hypercube_keeps_one_point_in_each_stratum() -> None:
+    design = sampling.unit_design("latin-hypercube", 50, 3, seed=4)
+    matrix = np.array([[1.0, -0.55, 0.0], [-0.55, 1.0, 0.39], [0.0, 0.39, 1.0]])
+    points = sampling.correlate(design.points, matrix, keep_strata=True)
+    for column in points.T:
+        assert sorted(np.floor(column * 50).astype(int)) == list(range(50))
+    assert np.array_equal(points[:, 0], design.points[:, 0])  # the first of a pair keeps its column
+    assert not np.array_equal(points[:, 1], design.points[:, 1])
+    plain = sampling.correlate(design.points, matrix)  # the copula itself leaves the strata
+    assert len(set(np.floor(plain[:, 1] * 50).astype(int))) < 50
+
+
+def test_correlated_latin_hypercube_has_the_copulas_rank_correlation() -> None:
+    design = sampling.unit_design("latin-hypercube", 20000, 2, seed=9)
+    matrix = np.array([[1.0, -0.55], [-0.55, 1.0]])
+    points = sampling.correlate(design.points, matrix, keep_strata=True)
+    rho = stats.spearmanr(points[:, 0], points[:, 1]).statistic
+    assert rho == pytest.approx(6.0 / math.pi * math.asin(-0.55 / 2.0), abs=0.015)  # -0.532
+    values = sampling.draw(points, [dist.Normal(0.0, 1.0), dist.Normal(5.0, 2.0)])
+    assert np.corrcoef(values.T)[0, 1] == pytest.approx(-0.55, abs=0.015)
+
+
 def test_a_correlation_matrix_that_is_not_positive_definite_is_refused() -> None:
     matrix = np.array([[1.0, 0.9, -0.9], [0.9, 1.0, 0.9], [-0.9, 0.9, 1.0]])
     with pytest.raises(ParameterError, match="positive-definite"):

@@ -7,6 +7,7 @@ import csv
 import json
 import math
 import shutil
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -14,8 +15,10 @@ import pytest
 from scipy import stats
 
 from mrdamper.cli import main
+from mrdamper.commands import robust as robust_command
 from mrdamper.errors import ProblemsError
-from mrdamper.export.robust_report import describe_driver
+from mrdamper.export.robust_report import describe_driver, histogram_bars
+from mrdamper.robust import estimators
 from mrdamper.robust import summary
 from mrdamper.robust.adapt import study_model
 from mrdamper.robust.batch import nominal
@@ -138,6 +141,20 @@ def test_an_error_in_a_sample_is_counted_and_never_passes(linear_project: Path, 
                                               "text": line["message"]["text"]}  # the cause, not its parent
 
 
+def test_an_error_in_an_ab_row_of_a_sobol_plan_is_still_the_first_error(linear_project: Path) -> None:
+    result = run_study(linear_project, samples=64, method="sobol", scheduler="serial")
+    counted = result.design.independent
+    ab_row = int(np.setdiff1d(np.arange(result.statuses.shape[0]), counted)[0])
+    column = result.requirement_ids.index("REQ-L-002")
+    result.statuses[ab_row, column] = 2  # ERROR in a row that P(PASS) does not count
+    result.messages["REQ-L-002"] = (ab_row, "a failure of an AB row")
+    data = summary.build(result)
+    assert _row(data, "REQ-L-002")["errors"] == 0  # the counted samples had none
+    assert data["summary"]["samples_with_errors"] == 1  # every evaluation
+    assert data["summary"]["first_error"] == {"sample": ab_row, "requirement": "REQ-L-002",
+                                              "text": "a failure of an AB row"}
+
+
 def test_the_command_warns_of_samples_with_errors(linear_project: Path, write_study, tmp_path: Path,
                                                   capsys: pytest.CaptureFixture) -> None:
     write_study(linear_project, """
@@ -148,7 +165,8 @@ def test_the_command_warns_of_samples_with_errors(linear_project: Path, write_st
     """)
     main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--out", str(tmp_path / "out")])
     err = capsys.readouterr().err
-    assert "samples have an ERROR verdict, which never passes; the first, sample" in err and "ValueError" in err
+    assert "of 40 evaluations have an ERROR verdict, which never passes; the first, sample" in err
+    assert "ValueError" in err
     assert "samples have an ERROR verdict (never a PASS)" in (tmp_path / "out" / "robustness.html").read_text()
 
 
@@ -176,6 +194,28 @@ def test_the_command_writes_the_reports_and_exits_1_on_a_missed_target(linear_pr
     assert (out / "histograms" / "REQ-L-001.png").read_bytes().startswith(b"\x89PNG")
 
 
+def test_the_command_says_when_too_few_samples_can_show_a_target(linear_project: Path, tmp_path: Path,
+                                                               capsys: pytest.CaptureFixture) -> None:
+    code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "50",
+                 "--out", str(tmp_path / "out")])
+    assert code == 1
+    out = capsys.readouterr().out
+    assert "target: REQ-L-002" in out and "no 50 samples can show it, all passing: it needs at least 73" in out
+    data = json.loads((tmp_path / "out" / "robustness.json").read_text())
+    assert _row(data, "REQ-L-002")["samples_needed"] == 73 and _row(data, "REQ-L-000")["samples_needed"] is None
+
+
+def test_a_sobol_plan_without_salib_says_how_to_install_it(linear_project: Path, tmp_path: Path,
+                                                         monkeypatch: pytest.MonkeyPatch,
+                                                         capsys: pytest.CaptureFixture) -> None:
+    monkeypatch.setitem(sys.modules, "SALib.sample.sobol", None)  # import raises ImportError
+    code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--plan", "sobol",
+                 "--samples", "32", "--out", str(tmp_path / "out")])
+    assert code == 2
+    assert capsys.readouterr().err == ("error: a sobol plan needs SALib, which the robust extra installs: "
+                                       "pip install 'mrdamper[robust]'\n")
+
+
 def test_the_command_exits_0_when_every_target_is_met(linear_project: Path, tmp_path: Path,
                                                       capsys: pytest.CaptureFixture) -> None:
     text = (linear_project / "robustness" / "default.yaml").read_text().replace("REQ-L-002: 0.95", "REQ-L-002: 0.85")
@@ -188,6 +228,7 @@ def test_the_command_exits_0_when_every_target_is_met(linear_project: Path, tmp_
 
 def test_a_sobol_plan_reports_sobol_indices(linear_project: Path) -> None:
     data = summary.build(run_study(linear_project, samples=1024, method="sobol", scheduler="serial"))
+    assert robust_command._plan_words(data["plan"]) == "1024 evaluations, 512 counted samples (sobol, seed 11)"
     line = _row(data, "REQ-L-001")
     assert data["plan"]["evaluations"] == 1024 and data["plan"]["independent"] == 512
     indices = {i["input"]: i for i in line["sensitivity"]["indices"]}
@@ -221,3 +262,25 @@ def test_a_batch_function_that_fails_is_reported_and_its_samples_run_one_by_one(
     main(["robust", "--project", str(copy), "--scheduler", "serial", "--samples", "300", "--out", str(out)])
     warning = "warning: the batch function of PAR-WEIGHT failed on samples that succeed alone (first in the batch"
     assert warning in capsys.readouterr().err
+
+
+def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project: Path, tmp_path: Path,
+                                                                  capsys: pytest.CaptureFixture) -> None:
+    out = tmp_path / "results"
+    out.mkdir()
+    (out / "my_notes.txt").write_text("keep")
+    code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--out", str(out)])
+    assert code == 2
+    assert "holds other files and no robustness.json of an earlier report" in capsys.readouterr().err
+    assert [p.name for p in out.iterdir()] == ["my_notes.txt"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["linear", "results"]  # no staging folder
+
+
+def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thresholds() -> None:
+    constant = estimators.histogram(np.full(16, 3306.1))
+    left, heights, widths, label = histogram_bars(constant, [3000.0, 4500.0, 3306.1])
+    assert heights == [16] and widths == [pytest.approx(15.0)] and left == [pytest.approx(3306.1 - 7.5)]
+    assert label == "16 samples in [3306.1, 3306.1]"
+    spread = estimators.histogram(np.linspace(3100.0, 3400.0, 50))
+    left, heights, widths, label = histogram_bars(spread, [3000.0, 4500.0])
+    assert len(heights) == 30 and sum(heights) == 50 and label is None
