@@ -1,7 +1,5 @@
 """Allow ``python -m mrdamper``."""
 
-import sys
+from mrdamper.cli import run
 
-from mrdamper.cli import main
-
-sys.exit(main())
+run()

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import os
 import shutil
+import signal
 import tempfile
 from collections.abc import Iterator
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 
 from mrdamper.errors import OutputError
@@ -67,36 +69,74 @@ def write_bytes(target: str | Path, data: bytes) -> Path:
     return Path(target)
 
 
-def check_replaceable(target: str | Path, marker: str) -> None:
-    """OutputError unless a report folder may replace ``target`` whole: it does not exist, is an
-    empty folder, or is an earlier report of this kind (``marker``, its main file, is in it). The
-    working folder and its parents are refused whatever they hold."""
+@dataclass(frozen=True)
+class ReportFolder:
+    """What a kind of report folder holds: its main file (what marks an earlier report) and every
+    name it writes at its top level."""
+
+    main_file: str
+    names: frozenset[str]
+
+
+def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
+    """OutputError unless a report folder of ``kind`` may replace ``target`` whole: it does not
+    exist (and the nearest folder that does is a folder), is an empty folder, or is an earlier
+    report of that kind (its main file is there and nothing but the names it writes). A file, a
+    symbolic link, the working folder and its parents are refused."""
     target = Path(target)
-    where = Path.cwd().resolve()
-    resolved = target.resolve()
+    try:
+        resolved, where = target.resolve(), Path.cwd().resolve()
+    except (OSError, RuntimeError) as err:  # a symbolic link loop
+        raise OutputError(f"cannot be resolved: {err}", element=str(target)) from None
     if resolved == where or resolved in where.parents:
         raise OutputError("is the working folder or holds it; the reports replace their folder whole, so "
                           "give a folder of their own (e.g. build/reports)", element=str(target))
-    if not target.exists() and not target.is_symlink():
+    if target.is_symlink():
+        raise OutputError(f"is a symbolic link (to {os.readlink(target)}); the reports replace their folder "
+                          "whole, so give the folder itself", element=str(target))
+    if not target.exists():
+        existing = next(p for p in target.absolute().parents if p.exists())
+        if not existing.is_dir():
+            raise OutputError(f"cannot be made: {existing} is not a folder", element=str(target))
         return
-    if not target.is_dir() or target.is_symlink():
+    if not target.is_dir():
         raise OutputError("exists and is not a folder; the reports need a folder of their own", element=str(target))
-    if any(target.iterdir()) and not (target / marker).is_file():
-        raise OutputError(f"holds other files and no {marker} of an earlier report; the reports replace their "
-                          "folder whole, which would delete them: give a new or empty folder", element=str(target))
+    entries = {p.name for p in target.iterdir()}
+    if not entries or (kind.main_file in entries and entries <= kind.names):
+        return
+    foreign = sorted(entries - kind.names)
+    what = (f"{', '.join(foreign[:3])}{' ...' if len(foreign) > 3 else ''}, which no earlier report wrote"
+            if kind.main_file in entries else f"other files and no {kind.main_file} of an earlier report")
+    raise OutputError(f"holds {what}; the reports replace their folder whole, which would delete them: give a new "
+                      "or empty folder", element=str(target))
 
 
 @contextmanager
-def atomic_folder(target: str | Path, marker: str | None = None) -> Iterator[Path]:
+def _signals_held() -> Iterator[None]:
+    """SIGINT and SIGTERM held back (delivered after the block) where the platform can, so that
+    a swap of two renames is not cut between them."""
+    held = {signal.SIGINT, signal.SIGTERM}
+    block = getattr(signal, "pthread_sigmask", None)
+    previous = block(signal.SIG_BLOCK, held) if block is not None else None
+    try:
+        yield
+    finally:
+        if block is not None:
+            block(signal.SIG_SETMASK, previous)
+
+
+@contextmanager
+def atomic_folder(target: str | Path, kind: ReportFolder | None = None) -> Iterator[Path]:
     """Yield an empty staging folder beside ``target``; on success it replaces ``target`` whole.
 
     On an exception the staging folder is removed and ``target`` (the previous reports) is
-    left as it was: a reader never sees a mix of old and new files. With ``marker`` (the main
-    file of this kind of report) ``target`` must pass :func:`check_replaceable` first.
+    left as it was: a reader never sees a mix of old and new files. With ``kind``, ``target``
+    must pass :func:`check_replaceable` first. The swap (the old folder aside, the new one in
+    its place) runs with SIGINT and SIGTERM held back.
     """
     target = Path(target)
-    if marker is not None:
-        check_replaceable(target, marker)
+    if kind is not None:
+        check_replaceable(target, kind)
     target.parent.mkdir(parents=True, exist_ok=True)
     staging = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".new", dir=target.parent))
     try:
@@ -104,10 +144,16 @@ def atomic_folder(target: str | Path, marker: str | None = None) -> Iterator[Pat
         for folder, _dirs, _files in os.walk(staging):
             os.chmod(folder, FOLDER_MODE)
         old = None
-        if target.exists():
-            old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
-            os.replace(target, old / target.name)
-        os.replace(staging, target)
+        with _signals_held():
+            if target.exists():
+                old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
+                os.replace(target, old / target.name)
+            try:
+                os.replace(staging, target)
+            except OSError:
+                if old is not None:  # the previous reports back in place
+                    os.replace(old / target.name, target)
+                raise
         if old is not None:
             shutil.rmtree(old, ignore_errors=True)
     finally:

@@ -132,6 +132,20 @@ def _sigterm_raises() -> Iterator[None]:
         signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
 
 
+def run() -> None:
+    """The console script: :func:`main`; after an interrupt or a SIGTERM the process then ends by
+    that signal, as an uncaught one ends it, so that a shell loop or make around it stops too (a
+    shell goes on after a child that merely exits 130)."""
+    code = main()
+    if code in (INTERRUPTED, TERMINATED):
+        sent = signal.SIGINT if code == INTERRUPTED else signal.SIGTERM
+        sys.stdout.flush()
+        sys.stderr.flush()
+        signal.signal(sent, signal.SIG_DFL)
+        os.kill(os.getpid(), sent)
+    sys.exit(code)
+
+
 def _stopped(what: str, code: int, *, debug: bool) -> int:
     if debug:
         traceback.print_exc()

@@ -68,13 +68,13 @@ def _warn(data: dict[str, Any]) -> None:
 def _run(args: argparse.Namespace) -> int:
     from mrdamper.errors import LoadError  # noqa: PLC0415 - keep `mrdamper --help` light
     from mrdamper.atomic import check_replaceable  # noqa: PLC0415
-    from mrdamper.export.robust_report import MAIN_FILE, render_json, write_report  # noqa: PLC0415
+    from mrdamper.export.robust_report import REPORT_FOLDER, render_json, write_report  # noqa: PLC0415
     from mrdamper.robust import summary  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
-    check_replaceable(args.out, MAIN_FILE)  # before the study, not after it
+    check_replaceable(args.out, REPORT_FOLDER)  # before the study, not after it
 
     def progress(done: int, total: int) -> None:
         if not args.json and sys.stderr.isatty():

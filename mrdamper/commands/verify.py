@@ -33,7 +33,7 @@ def _run(args: argparse.Namespace) -> int:
     # the verification and export stack (pint, numpy, the solvers) only when a run is asked for
     from mrdamper.export import terminal, traceability  # noqa: PLC0415
     from mrdamper.atomic import check_replaceable  # noqa: PLC0415
-    from mrdamper.export.report_set import MAIN_FILE, update_baseline, write_all  # noqa: PLC0415
+    from mrdamper.export.report_set import REPORT_FOLDER, update_baseline, write_all  # noqa: PLC0415
     from mrdamper.export.site.build import SITE_FOLDER  # noqa: PLC0415
     from mrdamper.verify.baseline import load_baseline, regressions  # noqa: PLC0415
     from mrdamper.verify.run import verify  # noqa: PLC0415
@@ -41,7 +41,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.fail_on == "regression" and args.baseline is None:
         raise UsageError("--fail-on regression needs --baseline: a regression is judged against one")
     baseline = load_baseline(args.baseline) if args.baseline else None
-    check_replaceable(args.out, MAIN_FILE)  # before the run, not after it
+    check_replaceable(args.out, REPORT_FOLDER)  # before the run, not after it
     run = verify(args.project, args.variant, cache=not args.no_cache, progress=not args.json)
     out: Path = args.out
     data = write_all(run, out, baseline).data

@@ -20,7 +20,7 @@ from mrdamper.export.junit import render_junit
 from mrdamper.export.site.build import SITE_FOLDER, write_site
 from mrdamper.sysml import criteria
 from mrdamper.sysml.elements import Requirement
-from mrdamper.verify.run import VerificationRun, evidence_nodes, evidence_path
+from mrdamper.verify.run import EVIDENCE_FOLDER, VerificationRun, evidence_nodes, evidence_path
 
 
 @dataclass(frozen=True)
@@ -53,6 +53,11 @@ def thresholds_on(run: VerificationRun, node_id: str) -> list[tuple[str, float, 
 
 
 MAIN_FILE = "traceability.json"  # what marks a folder as an earlier verification's reports
+DIAGRAMS_FOLDER = "diagrams"
+#: A verification's report folder: what :func:`write_all` writes at its top level (a test keeps it so).
+REPORT_FOLDER = atomic.ReportFolder(MAIN_FILE, frozenset({
+    MAIN_FILE, "traceability.md", "traceability.csv", "traceability.html", "junit.xml", DIAGRAMS_FOLDER,
+    SITE_FOLDER, EVIDENCE_FOLDER}))
 RENDER_FOLDER = "render"  # inside the run's cache folder: SVGs by renderer, format and DOT text
 
 
@@ -61,7 +66,7 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
     the site shows each requirement's change since ``baseline`` (a loaded traceability.json) when given."""
     data = traceability.matrix(run.project.name, run.project.variant, run.verdicts)
     renders = None if run.cache_folder is None else run.cache_folder / RENDER_FOLDER
-    with atomic.atomic_folder(out, MAIN_FILE) as staging, render.kept_in(renders):
+    with atomic.atomic_folder(out, REPORT_FOLDER) as staging, render.kept_in(renders):
         for node_id in evidence_nodes(run.evaluation):
             result = run.evaluation.nodes[node_id]
             plot_series(f"{node_id} ({run.project.variant})", result.series, staging / evidence_path(node_id),
@@ -69,7 +74,7 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
         atomic.write_text(staging / MAIN_FILE, traceability.render_json(data))
         atomic.write_text(staging / "traceability.md", traceability.render_markdown(data, run.project.coverage))
         atomic.write_text(staging / "traceability.csv", traceability.render_csv(data))
-        diagrams = write_diagrams(run.project.model, staging / "diagrams", verdicts=run.verdicts,
+        diagrams = write_diagrams(run.project.model, staging / DIAGRAMS_FOLDER, verdicts=run.verdicts,
                                   evaluation=run.evaluation)
         links = sorted(str(p.relative_to(staging)) for p in diagrams)
         page = render_html(data, diagrams=links, site=f"{SITE_FOLDER}/index.html", coverage=run.project.coverage)

@@ -16,12 +16,15 @@ from html import escape
 from pathlib import Path
 from typing import Any
 
-from mrdamper.atomic import atomic_folder, write_bytes, write_text
+from mrdamper.atomic import ReportFolder, atomic_folder, write_bytes, write_text
 from mrdamper.export.html import COLOURS
 from mrdamper.export.traceability import criterion_label, format_number
 
 HISTOGRAM_FOLDER = "histograms"
 MAIN_FILE = "robustness.json"  # what marks a folder as an earlier study's reports
+#: A study's report folder: what :func:`write_report` writes at its top level.
+REPORT_FOLDER = ReportFolder(MAIN_FILE, frozenset({MAIN_FILE, "robustness.csv", "robustness.html",
+                                                   HISTOGRAM_FOLDER}))
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
@@ -265,7 +268,7 @@ def write_report(data: dict[str, Any], out: Path) -> list[Path]:
     """Write robustness.json, .csv, .html and the histograms into ``out`` (replaced whole, when it
     is new, empty or an earlier study's reports); the files written, relative to ``out``."""
     written: list[Path] = []
-    with atomic_folder(out, MAIN_FILE) as staging:
+    with atomic_folder(out, REPORT_FOLDER) as staging:
         for name, text in ((MAIN_FILE, render_json(data)), ("robustness.csv", render_csv(data)),
                            ("robustness.html", render_html(data))):
             write_text(staging / name, text)
@@ -277,5 +280,5 @@ def write_report(data: dict[str, Any], out: Path) -> list[Path]:
     return written
 
 
-__all__ = ["CSV_COLUMNS", "MAIN_FILE", "describe_driver", "histogram_bars", "histogram_path", "render_csv",
-           "render_html", "render_histogram", "render_json", "write_report"]
+__all__ = ["CSV_COLUMNS", "MAIN_FILE", "REPORT_FOLDER", "describe_driver", "histogram_bars", "histogram_path",
+           "render_csv", "render_html", "render_histogram", "render_json", "write_report"]

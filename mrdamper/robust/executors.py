@@ -145,7 +145,8 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
     """SIGINT ignored while the local cluster starts its worker processes, which inherit that (an
     ignored signal stays ignored in a child): a Ctrl-C reaches the whole process group, and only
     the command itself should handle it, closing the cluster, rather than every worker printing
-    its traceback. The command's own handler is put back once the workers are up."""
+    its traceback. The command's own handler is put back once the workers are up. A worker the
+    nanny starts later (after one died) takes the default again."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
@@ -153,7 +154,7 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        signal.signal(signal.SIGINT, signal.SIG_DFL if previous is None else previous)
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:

@@ -105,9 +105,10 @@ def correlate(points: np.ndarray, matrix: np.ndarray, *, keep_strata: bool = Fal
     correlation that depends on their shape. The identity returns the points unchanged.
 
     ``keep_strata`` (a Latin hypercube): each column keeps its own values, one per stratum, put
-    in the order of the correlated scores' ranks (the restricted pairing of Iman and Conover,
-    1982), so the rank dependence is the copula's and every stratum still holds one point; the
-    first input of a correlated pair keeps its column as it was."""
+    in the order of the correlated scores' ranks (a re-pairing in the manner of Iman and Conover,
+    1982, with the copula's scores of the points themselves and no correction of their sample
+    correlation), so the rank dependence is the copula's and every stratum still holds one point;
+    an input correlated with no earlier one keeps its column as it was."""
     if np.array_equal(matrix, np.eye(matrix.shape[0])):
         return points
     factor = correlation_factor(matrix)

@@ -99,20 +99,39 @@ def test_a_file_and_the_working_folder_are_refused(springmass: Path, tmp_path: P
     assert (tmp_path / "a.txt").read_text() == "precious"
 
 
-def test_an_empty_folder_and_an_earlier_report_are_replaced(springmass: Path, tmp_path: Path):
+def test_an_empty_folder_and_an_earlier_report_are_replaced_but_not_one_with_foreign_files(springmass: Path,
+                                                                                          tmp_path: Path, capsys):
     out = tmp_path / "out"
     out.mkdir()
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
-    (out / "stale.txt").write_text("an earlier report's extra file")  # a report folder is the tool's own
-    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
-    assert (out / "traceability.json").is_file() and not (out / "stale.txt").exists()
+    assert {p.name for p in out.iterdir()} <= report_set.REPORT_FOLDER.names  # the kind names all it writes
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1  # an earlier report: replaced
+    (out / "my_notes.txt").write_text("mine")
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 2
+    assert f"error: {out}: holds my_notes.txt, which no earlier report wrote;" in capsys.readouterr().err
+    assert (out / "my_notes.txt").read_text() == "mine" and (out / "traceability.json").is_file()
 
 
-def test_atomic_folder_checks_its_target_when_given_a_marker(tmp_path: Path):
+def test_a_path_under_a_file_and_a_symbolic_link_are_refused_before_the_run(springmass: Path, tmp_path: Path,
+                                                                             capsys):
+    (tmp_path / "notes.txt").write_text("mine")
+    assert main(["verify", "--project", str(springmass), "--out", str(tmp_path / "notes.txt" / "x")]) == 2
+    assert f"cannot be made: {tmp_path / 'notes.txt'} is not a folder" in capsys.readouterr().err
+    (tmp_path / "real").mkdir()
+    (tmp_path / "link").symlink_to(tmp_path / "real")
+    assert main(["verify", "--project", str(springmass), "--out", str(tmp_path / "link")]) == 2
+    assert "is a symbolic link" in capsys.readouterr().err
+    (tmp_path / "loop").symlink_to(tmp_path / "loop")
+    assert main(["verify", "--project", str(springmass), "--out", str(tmp_path / "loop")]) == 2
+    assert "cannot be resolved" in capsys.readouterr().err
+
+
+def test_atomic_folder_checks_its_target_when_given_a_kind(tmp_path: Path):
     (tmp_path / "out").mkdir()
     (tmp_path / "out" / "other.txt").write_text("x")
+    kind = atomic.ReportFolder("report.json", frozenset({"report.json"}))
     with pytest.raises(atomic.OutputError, match="holds other files and no report.json"), \
-            atomic.atomic_folder(tmp_path / "out", "report.json"):
+            atomic.atomic_folder(tmp_path / "out", kind):
         pass
     assert (tmp_path / "out" / "other.txt").read_text() == "x"
     assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no staging folder was made
@@ -121,19 +140,23 @@ def test_atomic_folder_checks_its_target_when_given_a_marker(tmp_path: Path):
 @pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
 @pytest.mark.parametrize(("sent", "code", "word"), [(signal.SIGTERM, 143, "terminated"),
                                                     (signal.SIGINT, 130, "interrupted")])
+@pytest.mark.parametrize("entry", ["main", "run"])
 def test_a_signal_half_way_leaves_the_previous_reports_and_no_staging(springmass: Path, tmp_path: Path,
-                                                                      sent: int, code: int, word: str):
+                                                                      sent: int, code: int, word: str, entry: str):
     out = tmp_path / "out"
     before = _first_reports(springmass, out)
+    words = ["verify", "--project", str(springmass), "--out", str(out)]
+    call = f"sys.exit(main({words!r}))" if entry == "main" else f"sys.argv = ['mrdamper', *{words!r}]; run()"
     script = (
         "import os, signal, sys, time\n"
         "from mrdamper.export import report_set\n"
         f"report_set.render_junit = lambda data: (os.kill(os.getpid(), {int(sent)}), time.sleep(5), '')[2]\n"
-        "from mrdamper.cli import main\n"
-        f"sys.exit(main(['verify', '--project', {str(springmass)!r}, '--out', {str(out)!r}]))\n"
+        "from mrdamper.cli import main, run\n"
+        f"{call}\n"
     )
     stopped = subprocess.run([sys.executable, "-c", script], capture_output=True, timeout=300, check=False)
-    assert stopped.returncode == code, stopped.stderr.decode()[-2000:]
+    # main returns the shell's code; the console script (run) then ends by the signal itself
+    assert stopped.returncode == (code if entry == "main" else -sent), stopped.stderr.decode()[-2000:]
     assert stopped.stderr.decode().endswith(f"error: {word}; nothing was left half-written\n")
     assert _snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".out.")) == []

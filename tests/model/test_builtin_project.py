@@ -89,7 +89,7 @@ def test_the_optimized_geometry_comes_from_the_optimizer_not_from_typed_numbers(
 
 
 def test_cli_exits_1_on_the_thesis_variant_and_names_the_failing_ids(tmp_path: Path, capsys):
-    code = main(["verify", "--variant", "thesis", "--out", str(tmp_path), "--json"])
+    code = main(["verify", "--variant", "thesis", "--out", str(tmp_path / "out"), "--json"])
     data = json.loads(capsys.readouterr().out)
     failing = {r["id"] for r in data["requirements"] if r["status"] == "FAIL"}
     assert code == 1 and {"REQ-DMP-002", "REQ-CMP-003"} <= failing
@@ -98,7 +98,7 @@ def test_cli_exits_1_on_the_thesis_variant_and_names_the_failing_ids(tmp_path: P
 def test_raising_a_threshold_beyond_reach_fails_it_and_its_parents(builtin_copy: Path, tmp_path: Path, capsys):
     path = builtin_copy / "requirements" / "damper.yaml"
     path.write_text(path.read_text().replace('"PAR-FORCE-OFF.force >= 959 N"', '"PAR-FORCE-OFF.force >= 5000 N"'))
-    code = main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path), "--json"])
+    code = main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out"), "--json"])
     rows = {r["id"]: r for r in json.loads(capsys.readouterr().out)["requirements"]}
     assert code == 1
     assert rows["REQ-DMP-001"]["status"] == "FAIL" and rows["REQ-DMP-001"]["margin"] < 0

@@ -119,7 +119,7 @@ def test_ctrl_c_stops_a_local_cluster_study_with_one_line_and_no_worker_left(lin
         _, err = study.communicate(timeout=60)
     finally:
         _stop(study)
-    assert study.returncode == 130
+    assert study.returncode == -signal.SIGINT  # the console script ends by the signal, as a shell expects
     assert err.decode() == "error: interrupted; nothing was left half-written\n"
     assert not out.exists()
     _, alive = psutil.wait_procs(workers, timeout=20)

@@ -17,6 +17,7 @@ from scipy import stats
 from mrdamper.cli import main
 from mrdamper.commands import robust as robust_command
 from mrdamper.errors import ProblemsError
+from mrdamper.export import robust_report
 from mrdamper.export.robust_report import describe_driver, histogram_bars
 from mrdamper.robust import estimators
 from mrdamper.robust import summary
@@ -274,6 +275,9 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     assert "holds other files and no robustness.json of an earlier report" in capsys.readouterr().err
     assert [p.name for p in out.iterdir()] == ["my_notes.txt"]
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linear", "results"]  # no staging folder
+    assert main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "50",
+                 "--out", str(tmp_path / "fresh")]) == 1
+    assert {p.name for p in (tmp_path / "fresh").iterdir()} <= robust_report.REPORT_FOLDER.names  # all it writes
 
 
 def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thresholds() -> None:
