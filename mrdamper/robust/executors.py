@@ -26,6 +26,13 @@ and turns off glibc's adaptive mmap threshold, so every temporary array of the f
 Newton steps is mapped and faulted in afresh. The local cluster starts its workers without it
 (glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
 it, with 5 x the page faults (61,000 against 12,000 a sample).
+
+Profiler: a Dask worker samples its own stack every 10 ms for the dashboard's profile page. The
+local cluster turns that off (:data:`PROFILER_SETTING`; its dashboard is on a random port, for no
+one): benchmarks/robust.py's throughput, alternating runs on 2026-12-22, was 5.98-6.13 samples/s
+on one worker and 9.6-11.2 on two with it, 6.31-6.34 and 11.6-12.2 without (2 workers / 1: 1.61 and
+1.83 against 1.83 and 1.93). A cluster started with ``dask worker`` keeps its own setting
+(``DASK_DISTRIBUTED__WORKER__PROFILE__ENABLED=False`` turns it off there).
 """
 
 from __future__ import annotations
@@ -57,6 +64,9 @@ SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM
 
 #: The Dask setting the local cluster drops (None keeps it out of the workers' environment).
 DROPPED_DASK_SETTING = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
+#: The worker's statistical profiler (a thread sampling the stack every 10 ms, for the dashboard's
+#: profile page), which the local cluster turns off.
+PROFILER_SETTING = "distributed.worker.profile.enabled"
 
 Progress = Callable[[int, int], None]
 
@@ -124,15 +134,16 @@ def _probe(scheduler: str) -> None:
 @contextlib.contextmanager
 def local_cluster(workers: int | None = None) -> Iterator[Any]:
     """The ``distributed.LocalCluster`` a study without a scheduler address runs on: ``workers``
-    processes (default one per core) of one thread each, single-threaded BLAS and numba, and
-    glibc's own malloc trimming in place of Dask's (:data:`DROPPED_DASK_SETTING`); closed on exit."""
+    processes (default one per core) of one thread each, single-threaded BLAS and numba, glibc's
+    own malloc trimming in place of Dask's (:data:`DROPPED_DASK_SETTING`) and no statistical
+    profiler (:data:`PROFILER_SETTING`); closed on exit."""
     distributed = _distributed()
     import dask  # noqa: PLC0415 - installed with distributed
 
     count = workers or os.cpu_count() or 1
     # ":0": the scheduler's HTTP server (which runs even without a dashboard) on a free port, so
     # that two studies, or a study and a test, can run on one machine (None means port 8787)
-    with dask.config.set({DROPPED_DASK_SETTING: None}):
+    with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}):
         with _workers_ignore_ctrl_c():
             cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
                                                dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED)
@@ -202,5 +213,5 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
     return results  # type: ignore[return-value]
 
 
-__all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED", "WORKER_TIMEOUT_S",
-           "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "run_batches"]
+__all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "PROFILER_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED",
+           "WORKER_TIMEOUT_S", "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "run_batches"]

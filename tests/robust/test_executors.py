@@ -18,6 +18,7 @@ from mrdamper.robust.batch import evaluate_batch, nominal, nominal_overrides
 from mrdamper.robust.document import load_study, study_path
 from mrdamper.robust.executors import (
     DROPPED_DASK_SETTING,
+    PROFILER_SETTING,
     SINGLE_THREADED,
     evaluate_on_worker,
     local_cluster,
@@ -69,13 +70,15 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
         import numba  # noqa: PLC0415
 
         names = (*SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_")
-        return {"numba": numba.get_num_threads(), **{k: os.environ.get(k) for k in names}}
+        return {"numba": numba.get_num_threads(), "profiler": dask.config.get(PROFILER_SETTING),
+                **{k: os.environ.get(k) for k in names}}
 
     with local_cluster(2) as cluster, distributed.Client(cluster) as client:
         seen = client.run(environment)
     assert len(seen) == 2
     for found in seen.values():
-        assert found == {"numba": 1, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
+        assert found == {"numba": 1, "profiler": False, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
+    assert dask.config.get(PROFILER_SETTING) is True  # only the cluster's workers
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
 
