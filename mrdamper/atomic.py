@@ -12,6 +12,7 @@ import os
 import shutil
 import signal
 import tempfile
+import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -55,6 +56,24 @@ def atomic_path(target: str | Path) -> Iterator[Path]:
             tmp.unlink()
 
 
+def _swap(staging: Path, target: Path) -> None:
+    """``staging`` in the place of ``target``; the previous ``target`` removed, or put back if the
+    second rename fails."""
+    old = None
+    if target.exists():
+        old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
+        os.replace(target, old / target.name)
+    try:
+        os.replace(staging, target)
+    except BaseException:
+        if old is not None:  # the previous reports back in place
+            os.replace(old / target.name, target)
+            old.rmdir()
+        raise
+    if old is not None:
+        shutil.rmtree(old, ignore_errors=True)
+
+
 def write_text(target: str | Path, text: str) -> Path:
     """Write ``text`` (UTF-8, ``\\n`` newlines) to ``target`` atomically."""
     with atomic_path(target) as tmp:
@@ -69,6 +88,10 @@ def write_bytes(target: str | Path, data: bytes) -> Path:
     return Path(target)
 
 
+#: What a file browser leaves in a folder it showed; a report folder holding them is still one.
+DESKTOP_FILES = frozenset({".DS_Store", "Thumbs.db", "desktop.ini"})
+
+
 @dataclass(frozen=True)
 class ReportFolder:
     """What a kind of report folder holds: its main file (what marks an earlier report) and every
@@ -81,7 +104,8 @@ class ReportFolder:
 def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
     """OutputError unless a report folder of ``kind`` may replace ``target`` whole: it does not
     exist (and the nearest folder that does is a folder), is an empty folder, or is an earlier
-    report of that kind (its main file is there and nothing but the names it writes). A file, a
+    report of that kind (its main file is there and, at its top level, nothing but the names it
+    writes and :data:`DESKTOP_FILES`; what its subfolders hold is not looked at). A file, a
     symbolic link, the working folder and its parents are refused."""
     target = Path(target)
     try:
@@ -101,7 +125,7 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
         return
     if not target.is_dir():
         raise OutputError("exists and is not a folder; the reports need a folder of their own", element=str(target))
-    entries = {p.name for p in target.iterdir()}
+    entries = {p.name for p in target.iterdir()} - DESKTOP_FILES
     if not entries or (kind.main_file in entries and entries <= kind.names):
         return
     foreign = sorted(entries - kind.names)
@@ -112,17 +136,24 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
 
 
 @contextmanager
-def _signals_held() -> Iterator[None]:
-    """SIGINT and SIGTERM held back (delivered after the block) where the platform can, so that
-    a swap of two renames is not cut between them."""
-    held = {signal.SIGINT, signal.SIGTERM}
-    block = getattr(signal, "pthread_sigmask", None)
-    previous = block(signal.SIG_BLOCK, held) if block is not None else None
+def _signals_deferred() -> Iterator[None]:
+    """SIGINT and SIGTERM that arrive inside the block are raised again after it, so that the
+    block is not cut short. Python runs its signal handlers in the main thread, whichever
+    thread the signal reached, so this works there; in another thread the block runs as is."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught: list[int] = []
+    previous = {sent: signal.getsignal(sent) for sent in (signal.SIGINT, signal.SIGTERM)}
+    for sent in previous:
+        signal.signal(sent, lambda signum, frame: caught.append(signum))
     try:
         yield
     finally:
-        if block is not None:
-            block(signal.SIG_SETMASK, previous)
+        for sent, handler in previous.items():
+            signal.signal(sent, signal.SIG_DFL if handler is None else handler)
+        if caught:
+            signal.raise_signal(caught[0])
 
 
 @contextmanager
@@ -132,7 +163,7 @@ def atomic_folder(target: str | Path, kind: ReportFolder | None = None) -> Itera
     On an exception the staging folder is removed and ``target`` (the previous reports) is
     left as it was: a reader never sees a mix of old and new files. With ``kind``, ``target``
     must pass :func:`check_replaceable` first. The swap (the old folder aside, the new one in
-    its place) runs with SIGINT and SIGTERM held back.
+    its place, the old one removed) defers SIGINT and SIGTERM to its end.
     """
     target = Path(target)
     if kind is not None:
@@ -143,19 +174,8 @@ def atomic_folder(target: str | Path, kind: ReportFolder | None = None) -> Itera
         yield staging
         for folder, _dirs, _files in os.walk(staging):
             os.chmod(folder, FOLDER_MODE)
-        old = None
-        with _signals_held():
-            if target.exists():
-                old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
-                os.replace(target, old / target.name)
-            try:
-                os.replace(staging, target)
-            except OSError:
-                if old is not None:  # the previous reports back in place
-                    os.replace(old / target.name, target)
-                raise
-        if old is not None:
-            shutil.rmtree(old, ignore_errors=True)
+        with _signals_deferred():
+            _swap(staging, target)
     finally:
         if staging.exists():
             shutil.rmtree(staging, ignore_errors=True)

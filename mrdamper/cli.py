@@ -139,8 +139,10 @@ def run() -> None:
     code = main()
     if code in (INTERRUPTED, TERMINATED):
         sent = signal.SIGINT if code == INTERRUPTED else signal.SIGTERM
-        sys.stdout.flush()
-        sys.stderr.flush()
+        for stream in (sys.stdout, sys.stderr):
+            if stream is not None:  # None: started with the stream closed
+                with contextlib.suppress(Exception):  # a broken pipe or a closed stream: nothing to keep
+                    stream.flush()
         signal.signal(sent, signal.SIG_DFL)
         os.kill(os.getpid(), sent)
     sys.exit(code)

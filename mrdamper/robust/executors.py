@@ -27,7 +27,8 @@ Newton steps is mapped and faulted in afresh. The local cluster starts its worke
 (glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
 it, with 5 x the page faults (61,000 against 12,000 a sample).
 
-Profiler: a Dask worker samples its own stack every 10 ms for the dashboard's profile page. The
+Profiler: a Dask worker's event loop samples the stack of the thread that runs the task every
+10 ms, for the dashboard's profile page. The
 local cluster turns that off (:data:`PROFILER_SETTING`; its dashboard is on a random port, for no
 one): benchmarks/robust.py's throughput, alternating runs on 2026-12-22, was 5.98-6.13 samples/s
 on one worker and 9.6-11.2 on two with it, 6.31-6.34 and 11.6-12.2 without (2 workers / 1: 1.61 and
@@ -64,8 +65,8 @@ SINGLE_THREADED = {"OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM
 
 #: The Dask setting the local cluster drops (None keeps it out of the workers' environment).
 DROPPED_DASK_SETTING = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOLD_"
-#: The worker's statistical profiler (a thread sampling the stack every 10 ms, for the dashboard's
-#: profile page), which the local cluster turns off.
+#: The worker's statistical profiler (its event loop samples the task thread's stack every 10 ms,
+#: for the dashboard's profile page), which the local cluster turns off.
 PROFILER_SETTING = "distributed.worker.profile.enabled"
 
 Progress = Callable[[int, int], None]
@@ -143,12 +144,13 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     count = workers or os.cpu_count() or 1
     # ":0": the scheduler's HTTP server (which runs even without a dashboard) on a free port, so
     # that two studies, or a study and a test, can run on one machine (None means port 8787)
-    with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}):
-        with _workers_ignore_ctrl_c():
-            cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
-                                               dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED)
-        with cluster:
-            yield cluster
+    # the settings reach the workers through each nanny, which copies the configuration when it
+    # is made (and reuses it when it restarts a worker); the caller has its own back at once
+    with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}), _workers_ignore_ctrl_c():
+        cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                                           dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED)
+    with cluster:
+        yield cluster
 
 
 @contextlib.contextmanager

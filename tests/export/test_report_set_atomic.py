@@ -106,6 +106,8 @@ def test_an_empty_folder_and_an_earlier_report_are_replaced_but_not_one_with_for
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
     assert {p.name for p in out.iterdir()} <= report_set.REPORT_FOLDER.names  # the kind names all it writes
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1  # an earlier report: replaced
+    (out / ".DS_Store").write_text("a file browser's")  # an earlier report still
+    assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
     (out / "my_notes.txt").write_text("mine")
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 2
     assert f"error: {out}: holds my_notes.txt, which no earlier report wrote;" in capsys.readouterr().err
@@ -160,3 +162,43 @@ def test_a_signal_half_way_leaves_the_previous_reports_and_no_staging(springmass
     assert stopped.stderr.decode().endswith(f"error: {word}; nothing was left half-written\n")
     assert _snapshot(out) == before
     assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".out.")) == []
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+@pytest.mark.parametrize("sent", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Path, monkeypatch, sent: int):
+    import threading  # noqa: PLC0415
+
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "report.json").write_text("old")
+    kind = atomic.ReportFolder("report.json", frozenset({"report.json"}))
+    real, renames = os.replace, []
+
+    def replace(source, destination) -> None:  # noqa: ANN001
+        real(source, destination)
+        renames.append(destination)
+        if len(renames) == 1:  # the old folder is aside, the new one not yet in place
+            os.kill(os.getpid(), sent)
+
+    class Stop(BaseException):
+        pass
+
+    def stop(signum, frame):  # noqa: ANN001, ANN202
+        raise Stop
+
+    previous = signal.signal(sent, stop)
+    idle = threading.Event()
+    other = threading.Thread(target=idle.wait, daemon=True)  # a process with other threads, as a real run
+    other.start()
+    monkeypatch.setattr(os, "replace", replace)
+    try:
+        with pytest.raises(Stop), atomic.atomic_folder(out, kind) as staging:
+            (staging / "report.json").write_text("new")
+    finally:
+        monkeypatch.setattr(os, "replace", real)
+        signal.signal(sent, previous)
+        idle.set()
+    assert len(renames) == 2  # the swap ran to its end; the signal came after it
+    assert (out / "report.json").read_text() == "new"
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no old folder or staging left beside it

@@ -9,6 +9,7 @@ from pathlib import Path
 import pytest
 
 from mrdamper.cli import main
+from mrdamper.export import report_set
 from mrdamper.solvers import optimization, valve
 from mrdamper.solvers.calibration import default_calibration
 from mrdamper.solvers.fluid import CarlsonFluid
@@ -93,6 +94,8 @@ def test_cli_exits_1_on_the_thesis_variant_and_names_the_failing_ids(tmp_path: P
     data = json.loads(capsys.readouterr().out)
     failing = {r["id"] for r in data["requirements"] if r["status"] == "FAIL"}
     assert code == 1 and {"REQ-DMP-002", "REQ-CMP-003"} <= failing
+    # the report folder's kind names exactly what a verification of the built-in project writes
+    assert {p.name for p in (tmp_path / "out").iterdir()} == report_set.REPORT_FOLDER.names
 
 
 def test_raising_a_threshold_beyond_reach_fails_it_and_its_parents(builtin_copy: Path, tmp_path: Path, capsys):
@@ -126,7 +129,8 @@ def _close(a, b, path="") -> list[str]:
             return [f"{path}: length {len(a)} != {len(b)}"]
         return [d for i, (x, y) in enumerate(zip(a, b, strict=True)) for d in _close(x, y, f"{path}[{i}]")]
     if isinstance(a, float) or isinstance(b, float):
-        ok = isinstance(a, int | float) and isinstance(b, int | float) and math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9)
+        numbers = isinstance(a, int | float) and isinstance(b, int | float)
+        ok = numbers and math.isclose(a, b, rel_tol=1e-6, abs_tol=1e-9)
         return [] if ok else [f"{path}: {a!r} != {b!r}"]
     return [] if a == b else [f"{path}: {a!r} != {b!r}"]
 

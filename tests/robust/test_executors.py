@@ -73,12 +73,14 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
         return {"numba": numba.get_num_threads(), "profiler": dask.config.get(PROFILER_SETTING),
                 **{k: os.environ.get(k) for k in names}}
 
+    caller = dask.config.get(PROFILER_SETTING), dask.config.get(DROPPED_DASK_SETTING)
     with local_cluster(2) as cluster, distributed.Client(cluster) as client:
         seen = client.run(environment)
+        during = dask.config.get(PROFILER_SETTING), dask.config.get(DROPPED_DASK_SETTING)
     assert len(seen) == 2
     for found in seen.values():
         assert found == {"numba": 1, "profiler": False, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
-    assert dask.config.get(PROFILER_SETTING) is True  # only the cluster's workers
+    assert during == caller  # the caller keeps its own settings while the study runs
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
 

@@ -277,7 +277,7 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linear", "results"]  # no staging folder
     assert main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "50",
                  "--out", str(tmp_path / "fresh")]) == 1
-    assert {p.name for p in (tmp_path / "fresh").iterdir()} <= robust_report.REPORT_FOLDER.names  # all it writes
+    assert {p.name for p in (tmp_path / "fresh").iterdir()} == robust_report.REPORT_FOLDER.names  # what it writes
 
 
 def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thresholds() -> None:
