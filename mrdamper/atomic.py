@@ -58,11 +58,16 @@ def atomic_path(target: str | Path) -> Iterator[Path]:
 
 def _swap(staging: Path, target: Path) -> None:
     """``staging`` in the place of ``target``; the previous ``target`` removed, or put back if the
-    second rename fails."""
+    second rename fails (OutputError if it cannot be moved aside: a mount point, no permission)."""
     old = None
     if target.exists():
         old = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".old", dir=target.parent))
-        os.replace(target, old / target.name)
+        try:
+            os.replace(target, old / target.name)
+        except OSError as err:
+            old.rmdir()
+            raise OutputError(f"cannot be moved aside for the new reports: {err.strerror or err}",
+                              element=str(target)) from None
     try:
         os.replace(staging, target)
     except BaseException:
@@ -137,23 +142,39 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
 
 @contextmanager
 def _signals_deferred() -> Iterator[None]:
-    """SIGINT and SIGTERM that arrive inside the block are raised again after it, so that the
-    block is not cut short. Python runs its signal handlers in the main thread, whichever
-    thread the signal reached, so this works there; in another thread the block runs as is."""
+    """A SIGINT or SIGTERM that arrives inside the block is raised again after it (SIGTERM, the
+    stronger, if both came), so that the block is not cut short. Python runs its signal handlers in the main
+    thread, whichever thread the signal reached, so this works there; in another thread the block
+    runs as is, and a signal whose handler was set outside Python is left alone."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     caught: list[int] = []
-    previous = {sent: signal.getsignal(sent) for sent in (signal.SIGINT, signal.SIGTERM)}
-    for sent in previous:
-        signal.signal(sent, lambda signum, frame: caught.append(signum))
+    previous: dict[int, object] = {}
     try:
+        for sent in (signal.SIGINT, signal.SIGTERM):
+            handler = signal.getsignal(sent)
+            if handler is not None:
+                previous[sent] = handler
+                signal.signal(sent, lambda signum, frame: caught.append(signum))
         yield
     finally:
-        for sent, handler in previous.items():
-            signal.signal(sent, signal.SIG_DFL if handler is None else handler)
-        if caught:
-            signal.raise_signal(caught[0])
+        _restore_handlers(previous)
+    if caught:
+        signal.raise_signal(signal.SIGTERM if signal.SIGTERM in caught else signal.SIGINT)
+
+
+def _restore_handlers(previous: dict[int, object]) -> None:
+    """Put every handler back, even when one restored handler raises for a signal that arrived
+    meanwhile (that exception is raised once all are back)."""
+    raised: BaseException | None = None
+    for sent, handler in reversed(previous.items()):
+        try:
+            signal.signal(sent, handler)  # type: ignore[arg-type]
+        except BaseException as err:  # noqa: BLE001 - a pending signal's own handler
+            raised = raised or err
+    if raised is not None:
+        raise raised
 
 
 @contextmanager

@@ -118,8 +118,8 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _sigterm_raises() -> Iterator[None]:
     """SIGTERM raises :class:`Terminated` in the main thread while a command runs (the previous
     handler is put back after it); elsewhere, or where signals cannot be set, nothing changes."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
+    if threading.current_thread() is not threading.main_thread() or signal.getsignal(signal.SIGTERM) is None:
+        yield  # not the main thread, or a handler set outside Python, which Python cannot put back
         return
 
     def stop(signum: int, frame: object) -> None:
@@ -129,7 +129,7 @@ def _sigterm_raises() -> Iterator[None]:
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, signal.SIG_DFL if previous is None else previous)
+        signal.signal(signal.SIGTERM, previous)
 
 
 def run() -> None:
@@ -137,7 +137,7 @@ def run() -> None:
     that signal, as an uncaught one ends it, so that a shell loop or make around it stops too (a
     shell goes on after a child that merely exits 130)."""
     code = main()
-    if code in (INTERRUPTED, TERMINATED):
+    if code in (INTERRUPTED, TERMINATED) and os.name == "posix":  # elsewhere os.kill would just exit 2
         sent = signal.SIGINT if code == INTERRUPTED else signal.SIGTERM
         for stream in (sys.stdout, sys.stderr):
             if stream is not None:  # None: started with the stream closed

@@ -39,6 +39,7 @@ on one worker and 9.6-11.2 on two with it, 6.31-6.34 and 11.6-12.2 without (2 wo
 from __future__ import annotations
 
 import contextlib
+import copy
 import logging
 import os
 import signal
@@ -144,11 +145,14 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     count = workers or os.cpu_count() or 1
     # ":0": the scheduler's HTTP server (which runs even without a dashboard) on a free port, so
     # that two studies, or a study and a test, can run on one machine (None means port 8787)
-    # the settings reach the workers through each nanny, which copies the configuration when it
-    # is made (and reuses it when it restarts a worker); the caller has its own back at once
+    # the settings reach the workers through each nanny's own configuration (a deep copy: the
+    # nanny keeps a shallow one, which dask.config.set's exit would turn back, and a worker it
+    # restarts would have the profiler again); the caller has its own settings back at once
     with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}), _workers_ignore_ctrl_c():
+        own = {"distributed": copy.deepcopy(dask.config.get("distributed"))}
         cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
-                                           dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED)
+                                           dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED,
+                                           config=own)
     with cluster:
         yield cluster
 
@@ -160,14 +164,14 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
     the command itself should handle it, closing the cluster, rather than every worker printing
     its traceback. The command's own handler is put back once the workers are up. A worker the
     nanny starts later (after one died) takes the default again."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
+    if threading.current_thread() is not threading.main_thread() or signal.getsignal(signal.SIGINT) is None:
+        yield  # not the main thread, or a handler set outside Python, which Python cannot put back
         return
     previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, signal.SIG_DFL if previous is None else previous)
+        signal.signal(signal.SIGINT, previous)
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:

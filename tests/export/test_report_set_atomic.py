@@ -164,22 +164,38 @@ def test_a_signal_half_way_leaves_the_previous_reports_and_no_staging(springmass
     assert sorted(p.name for p in tmp_path.iterdir() if p.name.startswith(".out.")) == []
 
 
-@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
-@pytest.mark.parametrize("sent", [signal.SIGINT, signal.SIGTERM])
-def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Path, monkeypatch, sent: int):
-    import threading  # noqa: PLC0415
+KIND = atomic.ReportFolder("report.json", frozenset({"report.json"}))
 
+
+def _old_report(tmp_path: Path) -> Path:
+    """A report folder of :data:`KIND` holding the old report."""
     out = tmp_path / "out"
     out.mkdir()
     (out / "report.json").write_text("old")
-    kind = atomic.ReportFolder("report.json", frozenset({"report.json"}))
+    return out
+
+
+def _signals_after_the_first_rename(*sent: int):  # noqa: ANN202 - (os.replace stand-in, its renames)
+    """An os.replace that sends ``sent`` once the old folder is aside and the new one not yet in place."""
     real, renames = os.replace, []
 
     def replace(source, destination) -> None:  # noqa: ANN001
         real(source, destination)
         renames.append(destination)
-        if len(renames) == 1:  # the old folder is aside, the new one not yet in place
-            os.kill(os.getpid(), sent)
+        if len(renames) == 1:
+            for signum in sent:
+                os.kill(os.getpid(), signum)
+
+    return replace, renames
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+@pytest.mark.parametrize("sent", [signal.SIGINT, signal.SIGTERM])
+def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Path, monkeypatch, sent: int):
+    import threading  # noqa: PLC0415
+
+    out, real = _old_report(tmp_path), os.replace
+    replace, renames = _signals_after_the_first_rename(sent)
 
     class Stop(BaseException):
         pass
@@ -193,7 +209,7 @@ def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Pa
     other.start()
     monkeypatch.setattr(os, "replace", replace)
     try:
-        with pytest.raises(Stop), atomic.atomic_folder(out, kind) as staging:
+        with pytest.raises(Stop), atomic.atomic_folder(out, KIND) as staging:
             (staging / "report.json").write_text("new")
     finally:
         monkeypatch.setattr(os, "replace", real)
@@ -202,3 +218,42 @@ def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Pa
     assert len(renames) == 2  # the swap ran to its end; the signal came after it
     assert (out / "report.json").read_text() == "new"
     assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no old folder or staging left beside it
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+def test_of_two_signals_during_the_swap_the_termination_is_raised_again(tmp_path: Path, monkeypatch):
+    out, real = _old_report(tmp_path), os.replace
+    replace, _ = _signals_after_the_first_rename(signal.SIGINT, signal.SIGTERM)
+
+    def raising(signum, frame):  # noqa: ANN001, ANN202
+        raise RuntimeError(signal.Signals(signum).name)
+
+    previous = {sent: signal.signal(sent, raising) for sent in (signal.SIGINT, signal.SIGTERM)}
+    monkeypatch.setattr(os, "replace", replace)
+    try:
+        with pytest.raises(RuntimeError, match="SIGTERM"), atomic.atomic_folder(out, KIND) as staging:
+            (staging / "report.json").write_text("new")
+    finally:
+        monkeypatch.setattr(os, "replace", real)
+        for sent, handler in previous.items():
+            signal.signal(sent, handler)
+    assert (out / "report.json").read_text() == "new"
+    assert signal.getsignal(signal.SIGINT) is previous[signal.SIGINT]  # every handler back in place
+
+
+def test_a_folder_that_cannot_be_moved_aside_is_an_error_that_leaves_nothing_beside_it(tmp_path: Path,
+                                                                                       monkeypatch):
+    import errno  # noqa: PLC0415
+
+    out = _old_report(tmp_path)
+
+    def busy(source, destination) -> None:  # noqa: ANN001
+        raise OSError(errno.EBUSY, "Device or resource busy")
+
+    with pytest.raises(atomic.OutputError, match="cannot be moved aside for the new reports: Device or resource busy"):
+        with atomic.atomic_folder(out, KIND) as staging:
+            (staging / "report.json").write_text("new")
+            monkeypatch.setattr(os, "replace", busy)
+    monkeypatch.undo()
+    assert (out / "report.json").read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no staging and no empty .old folder

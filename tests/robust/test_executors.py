@@ -77,8 +77,10 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
     with local_cluster(2) as cluster, distributed.Client(cluster) as client:
         seen = client.run(environment)
         during = dask.config.get(PROFILER_SETTING), dask.config.get(DROPPED_DASK_SETTING)
-    assert len(seen) == 2
-    for found in seen.values():
+        client.restart()  # as the nannies restart workers that died
+        again = client.run(environment)
+    assert len(seen) == 2 and len(again) == 2
+    for found in (*seen.values(), *again.values()):
         assert found == {"numba": 1, "profiler": False, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
     assert during == caller  # the caller keeps its own settings while the study runs
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
