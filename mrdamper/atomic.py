@@ -13,12 +13,15 @@ import shutil
 import signal
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 from mrdamper.errors import OutputError
+
+Handler = Callable[[int, Any], Any] | int | signal.Handlers  # what signal.signal takes
 
 
 def _umask() -> int:
@@ -140,41 +143,50 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
                       "or empty folder", element=str(target))
 
 
+def set_handler(sent: int, handler: Handler) -> BaseException | None:
+    """``signal.signal(sent, handler)``, tried until it takes. CPython runs the pending signals'
+    handlers before it changes one, and when such a handler raises, nothing is changed: the first
+    such exception is returned, for the caller to raise once its handlers are all in place."""
+    raised: BaseException | None = None
+    while True:
+        try:
+            signal.signal(sent, handler)
+        except BaseException as err:  # noqa: BLE001 - a pending signal's own handler
+            raised = raised or err
+            continue
+        return raised
+
+
 @contextmanager
 def _signals_deferred() -> Iterator[None]:
-    """A SIGINT or SIGTERM that arrives inside the block is raised again after it (SIGTERM, the
-    stronger, if both came), so that the block is not cut short. Python runs its signal handlers in the main
-    thread, whichever thread the signal reached, so this works there; in another thread the block
-    runs as is, and a signal whose handler was set outside Python is left alone."""
+    """A SIGINT or SIGTERM that arrives inside the block is raised again after it, also when the
+    block raises (SIGTERM, the stronger, if both came), so that the block is not cut short.
+    Python runs its signal handlers in the main thread, whichever thread the signal reached, so
+    this works there; in another thread the block runs as is. A signal that is ignored, or whose
+    handler was set outside Python, is left alone."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     caught: list[int] = []
-    previous: dict[int, object] = {}
+    previous: dict[int, Handler] = {}
     try:
         for sent in (signal.SIGINT, signal.SIGTERM):
             handler = signal.getsignal(sent)
-            if handler is not None:
-                previous[sent] = handler
-                signal.signal(sent, lambda signum, frame: caught.append(signum))
+            if handler is None or handler is signal.SIG_IGN:
+                continue
+            previous[sent] = handler
+            raised = set_handler(sent, lambda signum, frame: caught.append(signum))
+            if raised is not None:
+                raise raised
         yield
     finally:
-        _restore_handlers(previous)
-    if caught:
-        signal.raise_signal(signal.SIGTERM if signal.SIGTERM in caught else signal.SIGINT)
-
-
-def _restore_handlers(previous: dict[int, object]) -> None:
-    """Put every handler back, even when one restored handler raises for a signal that arrived
-    meanwhile (that exception is raised once all are back)."""
-    raised: BaseException | None = None
-    for sent, handler in reversed(previous.items()):
-        try:
-            signal.signal(sent, handler)  # type: ignore[arg-type]
-        except BaseException as err:  # noqa: BLE001 - a pending signal's own handler
-            raised = raised or err
-    if raised is not None:
-        raise raised
+        raised = None
+        for sent, handler in reversed(previous.items()):
+            raised = set_handler(sent, handler) or raised
+        if raised is not None:
+            raise raised  # a signal that came while the handlers were put back, from its own handler
+        if caught:
+            signal.raise_signal(signal.SIGTERM if signal.SIGTERM in caught else signal.SIGINT)
 
 
 @contextmanager

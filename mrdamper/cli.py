@@ -125,11 +125,18 @@ def _sigterm_raises() -> Iterator[None]:
     def stop(signum: int, frame: object) -> None:
         raise Terminated
 
-    previous = signal.signal(signal.SIGTERM, stop)
+    from mrdamper.atomic import set_handler  # noqa: PLC0415 - light (the standard library), but only here
+
+    previous = signal.getsignal(signal.SIGTERM)
+    raised = set_handler(signal.SIGTERM, stop)
+    if raised is not None:
+        raise raised
     try:
         yield
     finally:
-        signal.signal(signal.SIGTERM, previous)
+        raised = set_handler(signal.SIGTERM, previous)
+        if raised is not None:
+            raise raised
 
 
 def run() -> None:

@@ -50,6 +50,7 @@ import uuid
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
+from mrdamper.atomic import set_handler
 from mrdamper.errors import MrdamperError
 from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, warm
 
@@ -167,11 +168,16 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread() or signal.getsignal(signal.SIGINT) is None:
         yield  # not the main thread, or a handler set outside Python, which Python cannot put back
         return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    previous = signal.getsignal(signal.SIGINT)
+    raised = set_handler(signal.SIGINT, signal.SIG_IGN)
+    if raised is not None:
+        raise raised
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        raised = set_handler(signal.SIGINT, previous)
+        if raised is not None:
+            raise raised
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:

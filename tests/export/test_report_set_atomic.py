@@ -220,25 +220,79 @@ def test_a_signal_between_the_two_renames_waits_for_the_swap_to_end(tmp_path: Pa
     assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no old folder or staging left beside it
 
 
+def _raising(signum, frame):  # noqa: ANN001, ANN202
+    raise RuntimeError(signal.Signals(signum).name)
+
+
 @pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
-def test_of_two_signals_during_the_swap_the_termination_is_raised_again(tmp_path: Path, monkeypatch):
+@pytest.mark.parametrize(("handlers", "expected"), [
+    ({signal.SIGINT: _raising, signal.SIGTERM: _raising}, "SIGTERM"),  # the stronger of the two
+    ({signal.SIGINT: _raising, signal.SIGTERM: signal.SIG_IGN}, "SIGINT"),  # an ignored one loses nothing
+])
+def test_of_two_signals_during_the_swap_the_one_that_acts_is_raised_again(tmp_path: Path, monkeypatch,
+                                                                           handlers: dict, expected: str):
     out, real = _old_report(tmp_path), os.replace
     replace, _ = _signals_after_the_first_rename(signal.SIGINT, signal.SIGTERM)
-
-    def raising(signum, frame):  # noqa: ANN001, ANN202
-        raise RuntimeError(signal.Signals(signum).name)
-
-    previous = {sent: signal.signal(sent, raising) for sent in (signal.SIGINT, signal.SIGTERM)}
+    previous = {sent: signal.signal(sent, handler) for sent, handler in handlers.items()}
     monkeypatch.setattr(os, "replace", replace)
     try:
-        with pytest.raises(RuntimeError, match="SIGTERM"), atomic.atomic_folder(out, KIND) as staging:
+        with pytest.raises(RuntimeError, match=expected), atomic.atomic_folder(out, KIND) as staging:
             (staging / "report.json").write_text("new")
+        back = {sent: signal.getsignal(sent) for sent in handlers}
     finally:
         monkeypatch.setattr(os, "replace", real)
         for sent, handler in previous.items():
             signal.signal(sent, handler)
     assert (out / "report.json").read_text() == "new"
-    assert signal.getsignal(signal.SIGINT) is previous[signal.SIGINT]  # every handler back in place
+    assert back == handlers  # every handler back in place
+
+
+@pytest.mark.skipif(os.name != "posix", reason="POSIX signals")
+def test_a_signal_during_a_swap_that_fails_is_raised_with_the_old_reports_back(tmp_path: Path, monkeypatch):
+    import errno  # noqa: PLC0415
+
+    out, real = _old_report(tmp_path), os.replace
+    signalling, _ = _signals_after_the_first_rename(signal.SIGINT)
+    calls = []
+
+    def replace(source, destination) -> None:  # noqa: ANN001
+        calls.append(destination)
+        if len(calls) == 2:  # the new folder into place
+            raise OSError(errno.EIO, "Input/output error")
+        if len(calls) == 1:
+            signalling(source, destination)
+        else:
+            real(source, destination)
+
+    previous = signal.signal(signal.SIGINT, _raising)
+    monkeypatch.setattr(os, "replace", replace)
+    try:
+        with pytest.raises(RuntimeError, match="SIGINT"), atomic.atomic_folder(out, KIND) as staging:
+            (staging / "report.json").write_text("new")
+    finally:
+        monkeypatch.setattr(os, "replace", real)
+        signal.signal(signal.SIGINT, previous)
+    assert (out / "report.json").read_text() == "old"  # put back
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
+
+
+def test_set_handler_tries_again_when_a_pending_signals_handler_raises(monkeypatch):
+    real, attempts = signal.signal, []
+
+    def pending_first(sent, handler):  # noqa: ANN001, ANN202 - CPython runs pending handlers first
+        attempts.append(handler)
+        if len(attempts) == 1:
+            raise KeyboardInterrupt  # the pending signal's handler raised; nothing was changed
+        return real(sent, handler)
+
+    previous = signal.getsignal(signal.SIGINT)
+    monkeypatch.setattr(signal, "signal", pending_first)
+    try:
+        raised = atomic.set_handler(signal.SIGINT, _raising)
+        assert signal.getsignal(signal.SIGINT) is _raising and isinstance(raised, KeyboardInterrupt)
+    finally:
+        real(signal.SIGINT, previous)
+    assert len(attempts) == 2
 
 
 def test_a_folder_that_cannot_be_moved_aside_is_an_error_that_leaves_nothing_beside_it(tmp_path: Path,
