@@ -22,6 +22,7 @@ from typing import Any
 from mrdamper.errors import OutputError
 
 Handler = Callable[[int, Any], Any] | int | signal.Handlers  # what signal.signal takes
+HANDLER_TRIES = 20
 
 
 def _umask() -> int:
@@ -144,17 +145,21 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
 
 
 def set_handler(sent: int, handler: Handler) -> BaseException | None:
-    """``signal.signal(sent, handler)``, tried until it takes. CPython runs the pending signals'
-    handlers before it changes one, and when such a handler raises, nothing is changed: the first
-    such exception is returned, for the caller to raise once its handlers are all in place."""
+    """``signal.signal(sent, handler)``, tried until it takes (at most :data:`HANDLER_TRIES`
+    times, then the error is raised: one that signal.signal itself gives never goes away).
+    CPython runs the pending signals' handlers before it changes one, and when such a handler
+    raises, nothing is changed: the first such exception is returned, for the caller to raise
+    once its handlers are all in place. A signal pending twice counts once, so a flood of them
+    takes a try or two."""
     raised: BaseException | None = None
-    while True:
+    for _ in range(HANDLER_TRIES):
         try:
             signal.signal(sent, handler)
         except BaseException as err:  # noqa: BLE001 - a pending signal's own handler
             raised = raised or err
             continue
         return raised
+    raise raised  # type: ignore[misc] # every try raised
 
 
 @contextmanager
@@ -169,6 +174,7 @@ def _signals_deferred() -> Iterator[None]:
         return
     caught: list[int] = []
     previous: dict[int, Handler] = {}
+    installed = False  # a signal whose own handler raised while the others went in is delivered
     try:
         for sent in (signal.SIGINT, signal.SIGTERM):
             handler = signal.getsignal(sent)
@@ -176,8 +182,9 @@ def _signals_deferred() -> Iterator[None]:
                 continue
             previous[sent] = handler
             raised = set_handler(sent, lambda signum, frame: caught.append(signum))
-            if raised is not None:
+            if raised is not None:  # SIGTERM's own handler, with SIGINT's deferred: the stronger
                 raise raised
+        installed = True
         yield
     finally:
         raised = None
@@ -185,7 +192,7 @@ def _signals_deferred() -> Iterator[None]:
             raised = set_handler(sent, handler) or raised
         if raised is not None:
             raise raised  # a signal that came while the handlers were put back, from its own handler
-        if caught:
+        if caught and installed:
             signal.raise_signal(signal.SIGTERM if signal.SIGTERM in caught else signal.SIGINT)
 
 

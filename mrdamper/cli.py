@@ -128,10 +128,10 @@ def _sigterm_raises() -> Iterator[None]:
     from mrdamper.atomic import set_handler  # noqa: PLC0415 - light (the standard library), but only here
 
     previous = signal.getsignal(signal.SIGTERM)
-    raised = set_handler(signal.SIGTERM, stop)
-    if raised is not None:
-        raise raised
     try:
+        raised = set_handler(signal.SIGTERM, stop)
+        if raised is not None:
+            raise raised
         yield
     finally:
         raised = set_handler(signal.SIGTERM, previous)

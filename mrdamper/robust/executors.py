@@ -169,10 +169,10 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
         yield  # not the main thread, or a handler set outside Python, which Python cannot put back
         return
     previous = signal.getsignal(signal.SIGINT)
-    raised = set_handler(signal.SIGINT, signal.SIG_IGN)
-    if raised is not None:
-        raise raised
     try:
+        raised = set_handler(signal.SIGINT, signal.SIG_IGN)
+        if raised is not None:
+            raise raised
         yield
     finally:
         raised = set_handler(signal.SIGINT, previous)

@@ -311,3 +311,32 @@ def test_a_folder_that_cannot_be_moved_aside_is_an_error_that_leaves_nothing_bes
     monkeypatch.undo()
     assert (out / "report.json").read_text() == "old"
     assert [p.name for p in tmp_path.iterdir()] == ["out"]  # no staging and no empty .old folder
+
+
+def test_set_handler_gives_up_on_an_error_of_signal_signal_itself():
+    with pytest.raises((OSError, ValueError)):  # SIGKILL cannot be caught: every try fails alike
+        atomic.set_handler(signal.SIGKILL, signal.SIG_IGN)
+
+
+@pytest.mark.parametrize("window", ["cli", "executors"])
+def test_a_signal_pending_as_a_window_opens_leaves_the_previous_handler(monkeypatch, window: str):
+    from mrdamper import cli  # noqa: PLC0415
+    from mrdamper.robust import executors  # noqa: PLC0415
+
+    sent = signal.SIGTERM if window == "cli" else signal.SIGINT
+    opening = cli._sigterm_raises if window == "cli" else executors._workers_ignore_ctrl_c
+    real, calls = signal.signal, []
+
+    def pending_first(signum, handler):  # noqa: ANN001, ANN202 - CPython runs a pending handler first
+        calls.append(handler)
+        if len(calls) == 1:
+            raise KeyboardInterrupt  # that handler raised: nothing was changed
+        return real(signum, handler)
+
+    previous = signal.getsignal(sent)
+    monkeypatch.setattr(signal, "signal", pending_first)
+    with pytest.raises(KeyboardInterrupt), opening():
+        pass
+    monkeypatch.undo()
+    assert signal.getsignal(sent) is previous
+    assert len(calls) == 3  # the window's handler taken on the second try, then the previous put back
