@@ -168,7 +168,10 @@ def _signals_deferred() -> Iterator[None]:
     block raises (SIGTERM, the stronger, if both came), so that the block is not cut short.
     Python runs its signal handlers in the main thread, whichever thread the signal reached, so
     this works there; in another thread the block runs as is. A signal that is ignored, or whose
-    handler was set outside Python, is left alone."""
+    handler was set outside Python, is left alone. Known limit: Python may run a pending handler
+    between any two instructions, so under a flood of signals one that raises while the handlers
+    are being put back can leave a deferring handler installed (a review's stress loop: 32 of
+    78,599 runs); the console script ends by the signal then, so only an in-process caller keeps it."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
