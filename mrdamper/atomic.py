@@ -163,6 +163,27 @@ def set_handler(sent: int, handler: Handler) -> BaseException | None:
 
 
 @contextmanager
+def handler_during(sent: int, handler: Handler) -> Iterator[None]:
+    """``handler`` for signal ``sent`` during the block, the previous one back after it (each set
+    with :func:`set_handler`, so a pending signal cannot leave either in place). Outside the main
+    thread, or when the present handler was set outside Python (which Python cannot put back),
+    nothing changes."""
+    if threading.current_thread() is not threading.main_thread() or signal.getsignal(sent) is None:
+        yield
+        return
+    previous = signal.getsignal(sent)
+    try:
+        raised = set_handler(sent, handler)
+        if raised is not None:
+            raise raised
+        yield
+    finally:
+        raised = set_handler(sent, previous)  # type: ignore[arg-type] # not None: checked above
+        if raised is not None:
+            raise raised
+
+
+@contextmanager
 def _signals_deferred() -> Iterator[None]:
     """A SIGINT or SIGTERM that arrives inside the block is raised again after it, also when the
     block raises (SIGTERM, the stronger, if both came), so that the block is not cut short.

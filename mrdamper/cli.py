@@ -16,7 +16,6 @@ import contextlib
 import os
 import signal
 import sys
-import threading
 import traceback
 from collections.abc import Iterator, Sequence
 
@@ -118,25 +117,14 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _sigterm_raises() -> Iterator[None]:
     """SIGTERM raises :class:`Terminated` in the main thread while a command runs (the previous
     handler is put back after it); elsewhere, or where signals cannot be set, nothing changes."""
-    if threading.current_thread() is not threading.main_thread() or signal.getsignal(signal.SIGTERM) is None:
-        yield  # not the main thread, or a handler set outside Python, which Python cannot put back
-        return
 
     def stop(signum: int, frame: object) -> None:
         raise Terminated
 
-    from mrdamper.atomic import set_handler  # noqa: PLC0415 - light (the standard library), but only here
+    from mrdamper.atomic import handler_during  # noqa: PLC0415 - light (the standard library), but only here
 
-    previous = signal.getsignal(signal.SIGTERM)
-    try:
-        raised = set_handler(signal.SIGTERM, stop)
-        if raised is not None:
-            raise raised
+    with handler_during(signal.SIGTERM, stop):
         yield
-    finally:
-        raised = set_handler(signal.SIGTERM, previous)
-        if raised is not None:
-            raise raised
 
 
 def run() -> None:

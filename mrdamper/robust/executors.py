@@ -44,13 +44,12 @@ import logging
 import os
 import signal
 import socket
-import threading
 import urllib.parse
 import uuid
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
-from mrdamper.atomic import set_handler
+from mrdamper.atomic import handler_during
 from mrdamper.errors import MrdamperError
 from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, warm
 
@@ -165,19 +164,8 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
     the command itself should handle it, closing the cluster, rather than every worker printing
     its traceback. The command's own handler is put back once the workers are up. A worker the
     nanny starts later (after one died) takes the default again."""
-    if threading.current_thread() is not threading.main_thread() or signal.getsignal(signal.SIGINT) is None:
-        yield  # not the main thread, or a handler set outside Python, which Python cannot put back
-        return
-    previous = signal.getsignal(signal.SIGINT)
-    try:
-        raised = set_handler(signal.SIGINT, signal.SIG_IGN)
-        if raised is not None:
-            raise raised
+    with handler_during(signal.SIGINT, signal.SIG_IGN):
         yield
-    finally:
-        raised = set_handler(signal.SIGINT, previous)
-        if raised is not None:
-            raise raised
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:
