@@ -227,7 +227,8 @@ def _compiled_run(
     controller: Controller | None,
 ) -> Response:
     """The whole run in the compiled kernel; a compiled controller receives its channels."""
-    (response, ch), = _kernel_responses([car], [damper], road, n, dt, law[0], law[1][None, :])
+    (response, ch), = _kernel_responses([car], [damper], road, n, dt, law[0], law[1][None, :],
+                                        commands=controller is not None)
     if controller is not None:
         controller.reset()
         controller.receive(response.t, {c: ch[c].copy() for c in COMMAND_CHANNELS})  # type: ignore[attr-defined]
@@ -236,19 +237,33 @@ def _compiled_run(
 
 def _kernel_responses(
     cars: Sequence[QuarterCarParams], dampers: Sequence[_Damper], road: Road, n: int, dt: float, name: str,
-    cps: np.ndarray,
+    cps: np.ndarray, *, commands: bool = False,
 ) -> list[tuple[Response, dict[str, np.ndarray]]]:
     """Every variant (a car, a damper of one model, a row of ``cps``) on one road in one kernel
-    call, every channel recorded: each variant's Response and its channels by name."""
+    call: each variant's Response and its recorded channels by name (with ``commands``, or for a
+    law other than the open loop, the :data:`COMMAND_CHANNELS` a controller receives).
+
+    Only what is returned is recorded (the states the damper has, the acceleration and force,
+    and a controller's channels): a batch's record is n_var * channels * (n + 1) doubles, and a
+    fresh record of every channel of a large batch cost the kernel three times its steps. The
+    open loop's actuator force is 0 and its command the damper's own, as the kernel sets them."""
     sampled = sample_road(road, n, dt)
     roads = SampledRoads.of([road] * len(cars), n, dt, reference=needs_reference(name), sampled=sampled)
-    out = run_kernel(np.stack([c.vector() for c in cars]), dampers, cps, name, roads, dt, 1, range(len(_k.CHANNELS)))
+    wanted = [*_k.CHANNELS[: 4 + len(dampers[0].internal_names)], "sprung_accel", "damper_force"]
+    if commands or name != "none":
+        wanted += [c for c in ("actuator_force", *COMMAND_CHANNELS) if c not in wanted]
+    out = run_kernel(np.stack([c.vector() for c in cars]), dampers, cps, name, roads, dt, 1,
+                     [_k.CHANNELS.index(c) for c in wanted])
     t = np.arange(n + 1) * dt
     responses = []
-    for car, damper, rows in zip(cars, dampers, out, strict=True):
-        ch = dict(zip(_k.CHANNELS, rows, strict=True))
-        responses.append((_build_response(t, rows[: _k.STATE_SIZE].T, car, damper, road, ch["actuator_force"].copy(),
-                                          ch["damper_command"].copy(), sampled, ch["sprung_accel"],
+    for car, damper, cp, rows in zip(cars, dampers, cps, out, strict=True):
+        ch = dict(zip(wanted, rows, strict=True))
+        if "actuator_force" in ch:
+            uc, v = ch["actuator_force"].copy(), ch["damper_command"].copy()
+        else:
+            uc, v = np.zeros(n + 1), np.full(n + 1, cp[_k.P_OWN_COMMAND])
+        states = rows[: 4 + len(damper.internal_names)].T
+        responses.append((_build_response(t, states, car, damper, road, uc, v, sampled, ch["sprung_accel"],
                                           ch["damper_force"]), ch))
     return responses
 

@@ -163,6 +163,31 @@ def test_bad_simulation_input_raises_an_error_naming_the_parameter(call, field: 
     assert caught.value.element == field
 
 
+RESPONSE_ARRAYS = ("t", "zs", "vs", "zu", "vu", "sprung_accel", "damper_force", "actuator_force", "road", "road_rate",
+                   "suspension_travel", "tire_deflection", "damper_command")
+
+
+@pytest.mark.parametrize("kind", ["passive", "dahl", "bouc-wen", "spencer", "designed"])
+def test_the_open_loop_kernel_records_what_the_per_step_python_loop_gives_bit_for_bit(kind: str) -> None:
+    """The kernel records only the channels a Response needs; the open loop's actuator force and
+    command are filled in, not recorded: the uncontrolled Python loop (its controller called each
+    step) gives the same arrays, the damper's internal states included."""
+    from mrdamper.solvers.semi_active import build_controller  # noqa: PLC0415
+
+    damper = dampers.build_damper(kind, **({} if kind == "passive" else {"voltage_v": 1.5}))
+    road = roads.StepRoad(height_m=0.05)
+    duration = 0.02 if kind == "spencer" else 1.0
+    fast = simulate(CAR, damper, road, duration_s=duration)
+    slow = simulate(CAR, damper, road, duration_s=duration, method="rk4-python",
+                    controller=build_controller("none", CAR, damper))
+    for name in RESPONSE_ARRAYS:
+        np.testing.assert_array_equal(getattr(fast, name), getattr(slow, name), err_msg=name)
+    assert fast.internal.keys() == slow.internal.keys() == set(damper.internal_names)
+    for name in damper.internal_names:
+        np.testing.assert_array_equal(fast.internal[name], slow.internal[name], err_msg=name)
+    assert np.all(fast.damper_command == damper.command_v) and not fast.actuator_force.any()
+
+
 def test_simulate_each_gives_every_variant_the_response_simulate_gives_bit_for_bit():
     road = roads.StepRoad(height_m=0.05)
     cars = [QuarterCarParams(), QuarterCarParams(sprung_mass_kg=2700.0), QuarterCarParams()]
