@@ -12,10 +12,13 @@ low-pass corner is designed on the car (PAR-SKYHOOK-BAND: the transmissibility c
 from __future__ import annotations
 
 import math
+from collections import defaultdict
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
 
 from mrdamper.solvers import control_study, dampers, linearize, metrics, pid, semi_active
 from mrdamper.solvers.car import transmissibility_crossover_hz
-from mrdamper.solvers.quarter_car import QuarterCarParams
+from mrdamper.solvers.quarter_car import QuarterCarParams, Response
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage, Outcome
 
 from .blocks import block_input, constraint, positive_input, text_input, use
@@ -74,13 +77,15 @@ def _pid_design(force_limit: float, settling_limit: float, damper: dict[str, flo
             "phase_margin": design.phase_margin_deg}
 
 
-def _closed_loop(road: dict[str, float | str], damper: dict[str, float | str], controller: str, duration: float,
-                 dt: float, kp: float, ki: float, kd: float, max_force: float, **car: float) -> Outcome:
+def _closed_loop_case(damper: dict[str, float | str], kp: float, ki: float, kd: float, max_force: float,
+                      **car: float) -> dict[str, Any]:
+    """The keyword arguments of one closed-loop run (control_study.run_one) but its road and grid."""
     settings = _split_settings(car)
-    row, response = control_study.run_one(str(road["kind"]), controller, car=quarter_car(**car),
-                                          damper=make_damper(damper), duration_s=duration,
-                                          dt_s=dt, road=make_road(road), gains=pid.PidGains(kp, ki, kd),
-                                          max_force_n=max_force, **settings)
+    return {"car": quarter_car(**car), "damper": make_damper(damper), "gains": pid.PidGains(kp, ki, kd),
+            "max_force_n": max_force, **settings}
+
+
+def _closed_loop_outcome(row: control_study.StudyRow, response: Response) -> Outcome:
     values = {"overshoot_pct": row.overshoot_pct, "peak_ratio_pct": metrics.peak_ratio_pct(response.zs, response.road),
               "settling_time": math.inf if row.settling_time_s is None else row.settling_time_s,
               "rms_accel": row.rms_accel_ms2, "weighted_rms_accel": row.weighted_rms_accel_ms2,
@@ -89,6 +94,50 @@ def _closed_loop(road: dict[str, float | str], damper: dict[str, float | str], c
     series = {"t": response.t, "sprung_displacement_m": response.zs, "road_m": response.road,
               "actuator_force_N": response.actuator_force, "damper_force_N": response.damper_force}
     return Outcome(values=values, series=series, measures={"peak_force": "actuator_force_N"})
+
+
+def _closed_loop(road: dict[str, float | str], controller: str, duration: float, dt: float, **case: Any) -> Outcome:
+    row, response = control_study.run_one(str(road["kind"]), controller, road=make_road(road), duration_s=duration,
+                                          dt_s=dt, **_closed_loop_case(**case))
+    return _closed_loop_outcome(row, response)
+
+
+def _runs(calls: Sequence[Mapping[str, Any]], case: Callable[..., dict[str, Any]],
+          controllers: Callable[[str], tuple[str, ...]]) -> tuple[list[Any], list[list[tuple[Any, Response]]]]:
+    """The closed-loop runs of a batch of calls: each call's run keywords (``case`` of its inputs
+    but the road, the controller, the duration and the step; an exception where they fail) and,
+    per call, a (row, response) for each controller name ``controllers(call's controller)`` gives.
+    The calls that share a road, a controller, a grid and a damper model run in one kernel call
+    per controller name (control_study.run_many: each run's result depends on its own call alone)."""
+    cases: list[Any] = []
+    groups: dict[tuple, list[int]] = defaultdict(list)
+    for i, call in enumerate(calls):
+        rest = {k: v for k, v in call.items() if k not in ("road", "controller", "duration", "dt")}
+        try:
+            cases.append(case(**rest))
+        except Exception as err:  # noqa: BLE001 - the evaluator makes it this sample's ERROR
+            cases.append(err)
+            continue
+        key = (repr(sorted(call["road"].items())), call["controller"], call["duration"], call["dt"],
+               type(cases[i]["damper"]))
+        groups[key].append(i)
+    runs: list[list[tuple[Any, Response]]] = [[] for _ in calls]
+    for members in groups.values():
+        call = calls[members[0]]
+        road = make_road(call["road"])
+        for name in controllers(call["controller"]):
+            for i, run in zip(members, control_study.run_many(
+                    str(call["road"]["kind"]), name, [cases[i] for i in members], road=road,
+                    duration_s=call["duration"], dt_s=call["dt"]), strict=True):
+                runs[i].append(run)
+    return cases, runs
+
+
+def _closed_loop_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
+    """:func:`_closed_loop` of each call (a call whose inputs fail is returned as its exception)."""
+    cases, runs = _runs(calls, _closed_loop_case, lambda controller: (controller,))
+    return [case if isinstance(case, Exception) else _closed_loop_outcome(*run[0])
+            for case, run in zip(cases, runs, strict=True)]
 
 
 # the designed damper's force law (PAR-DESIGNED-DAMPER, model/realised.py): what the realizable cases simulate
@@ -109,34 +158,50 @@ def _rms_tire_load(response: object, tire_stiffness: float) -> float:
     return metrics.rms(tire_stiffness * response.tire_deflection)  # type: ignore[attr-defined]
 
 
-def _semi_active_benefit(road: dict[str, float | str], controller: str, duration: float, dt: float, max_force: float,
-                         viscous_damping: float, field_force_half: float, field_force_full: float,
-                         law_current: float, pre_yield_velocity: float, skyhook_corner: float,
-                         **car: float) -> Outcome:
+def _benefit_case(viscous_damping: float, field_force_half: float, field_force_full: float, law_current: float,
+                  pre_yield_velocity: float, skyhook_corner: float, max_force: float, **car: float) -> dict[str, Any]:
+    """The keyword arguments of one realizable-controller run (control_study.run_one) but its road and grid."""
     settings = _split_settings(car) | {"skyhook_corner_hz": skyhook_corner}
     # the law's forces are the coil's at law_current; the driver commands volts_per_amp V per A of it
     damper = dampers.designed_damper(viscous_damping, field_force_half, field_force_full,
                                      law_current * settings["volts_per_amp"],
                                      pre_yield_velocity_m_per_s=pre_yield_velocity)
-    common = {"car": quarter_car(**car), "damper": damper, "duration_s": duration, "dt_s": dt,
-              "road": make_road(road), "max_force_n": max_force, **settings}
-    row, response = control_study.run_one(str(road["kind"]), controller, **common)
-    _, uncontrolled = control_study.run_one(str(road["kind"]), "none", **common)
+    return {"car": quarter_car(**car), "damper": damper, "max_force_n": max_force, **settings}
+
+
+def _benefit_outcome(controlled: tuple[control_study.StudyRow, Response], uncontrolled: Response,
+                     car: QuarterCarParams) -> Outcome:
+    row, response = controlled
     comfort = metrics.weighted_rms_accel(uncontrolled.t, uncontrolled.sprung_accel)
-    tire_load = _rms_tire_load(response, car["tire_stiffness"])
+    tire_stiffness = car.tire_stiffness_n_per_m
+    tire_load = _rms_tire_load(response, tire_stiffness)
     values = {"comfort_gain_pct": metrics.improvement_pct(comfort, row.weighted_rms_accel_ms2),
-              "road_holding_gain_pct": metrics.improvement_pct(
-                  _rms_tire_load(uncontrolled, car["tire_stiffness"]), tire_load),
+              "road_holding_gain_pct": metrics.improvement_pct(_rms_tire_load(uncontrolled, tire_stiffness), tire_load),
               "peak_current": row.peak_current_A, "weighted_rms_accel": row.weighted_rms_accel_ms2,
               "rms_tire_load": tire_load,
               # above sqrt(2) f_body more damping transmits more: a dissipative force gains comfort only below
               "resonance_share": metrics.weighted_band_share(uncontrolled.t, uncontrolled.sprung_accel,
-                                                             transmissibility_crossover_hz(common["car"]))}
+                                                             transmissibility_crossover_hz(car))}
     series = {"t": response.t, "sprung_accel_m_s2": response.sprung_accel,
               "uncontrolled_sprung_accel_m_s2": uncontrolled.sprung_accel,
-              "tire_load_N": car["tire_stiffness"] * response.tire_deflection,
+              "tire_load_N": tire_stiffness * response.tire_deflection,
               "damper_force_N": response.damper_force}
     return Outcome(values=values, series=series)
+
+
+def _semi_active_benefit(road: dict[str, float | str], controller: str, duration: float, dt: float,
+                         **case: float) -> Outcome:
+    common = {**_benefit_case(**case), "duration_s": duration, "dt_s": dt, "road": make_road(road)}
+    controlled = control_study.run_one(str(road["kind"]), controller, **common)
+    _, uncontrolled = control_study.run_one(str(road["kind"]), "none", **common)
+    return _benefit_outcome(controlled, uncontrolled, common["car"])
+
+
+def _semi_active_benefit_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
+    """:func:`_semi_active_benefit` of each call (a call whose inputs fail is returned as its exception)."""
+    cases, runs = _runs(calls, _benefit_case, lambda controller: (controller, "none"))
+    return [case if isinstance(case, Exception) else _benefit_outcome(run[0], run[1][1], case["car"])
+            for case, run in zip(cases, runs, strict=True)]
 
 
 def _skyhook_band(sprung_mass: float, spring_stiffness: float) -> dict[str, float]:
@@ -157,11 +222,11 @@ def constraints() -> list[ConstraintBlock]:
                    inputs={"sprung_mass": "kg", "spring_stiffness": "N/m"}, outputs={"corner": "Hz"},
                    equation="f_c = sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi: the body transmissibility "
                             "crosses 1 there for every damping ratio (Karnopp, Crosby and Harwood 1974)"),
-        constraint("ClosedLoopResponse", _closed_loop, name="Closed-loop Bouc-Wen quarter car",
+        constraint("ClosedLoopResponse", _closed_loop, batch=_closed_loop_batch, name="Closed-loop Bouc-Wen quarter car",
                    inputs=CLOSED_LOOP_INPUTS, outputs=CLOSED_LOOP_OUTPUTS, defaults=CLOSED_LOOP_DEFAULTS,
                    requires=("dt < duration",),
                    equation="(2.5)-(2.8) with Uc from the controller, nonlinear Bouc-Wen (2.13)-(2.16)"),
-        constraint("SemiActiveBenefit", _semi_active_benefit,
+        constraint("SemiActiveBenefit", _semi_active_benefit, batch=_semi_active_benefit_batch,
                    name="Realizable MR controller against the uncontrolled MR suspension",
                    inputs={"road": block_input("road"), "controller": text_input("controller", REALIZABLE),
                            **SIMULATION, "max_force": "N", **DESIGNED_DAMPER_INPUTS, **SETTING_INPUTS,
@@ -173,7 +238,8 @@ def constraints() -> list[ConstraintBlock]:
                    equation="gain = 100 (1 - J_controlled / J_uncontrolled), J = ISO 2631-1 Wk RMS of the body "
                             "acceleration or RMS dynamic tire load kt (zu - r); resonance share: the uncontrolled "
                             "Wk-weighted body acceleration's power below sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi"),
-        constraint("ClosedLoopStepResponse", _closed_loop, name="Closed-loop step response",
+        constraint("ClosedLoopStepResponse", _closed_loop, batch=_closed_loop_batch,
+                   name="Closed-loop step response",
                    inputs=CLOSED_LOOP_INPUTS, outputs={**CLOSED_LOOP_OUTPUTS, "settling_time": "s"},
                    defaults={**CLOSED_LOOP_DEFAULTS, "road": "Road.Step"}, requires=("dt < duration",),
                    equation="(2.5)-(2.8) with Uc from the controller on the 75 mm step"),

@@ -24,7 +24,9 @@ All of them are computed by :mod:`mrdamper.solvers.metrics` (overshoot on the st
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -98,19 +100,49 @@ def run_one(
     :func:`~mrdamper.solvers.semi_active.build_controller` (``lag_s``, ``skyhook_ns_per_m``,
     ``groundhook_ns_per_m``, ``max_current_a``, ``volts_per_amp``); an unknown one is refused.
     """
+    stepped = _stepped(road_name, road, seed, duration_s, dt_s)
+    car, controller = _built(controller_name, stepped, car=car, damper=damper, gains=gains, max_force_n=max_force_n,
+                             **settings)
+    response = quarter_car.simulate(car, controller.damper, stepped, duration_s=duration_s, dt_s=dt_s,
+                                    controller=controller)
+    return _row(road_name, controller_name, response, controller, max_force_n), response
+
+
+def run_many(
+    road_name: str, controller_name: str, cases: Sequence[Mapping[str, Any]], *, road: object | None = None,
+    seed: int = 0, duration_s: float = STUDY_DURATION_S, dt_s: float = STUDY_DT_S,
+) -> list[tuple[StudyRow, quarter_car.Response]]:
+    """:func:`run_one` of each case (a mapping of its keyword arguments ``car``, ``damper``,
+    ``gains``, ``max_force_n`` and the controller settings) with one controller on one road,
+    sampled once and run in one call of the compiled kernel: the same rows and responses, bit for
+    bit. The dampers must be of one model and the controller must have a compiled form
+    (:func:`~mrdamper.solvers.quarter_car.simulate_controlled`)."""
+    stepped = _stepped(road_name, road, seed, duration_s, dt_s)
+    built = [_built(controller_name, stepped, **case) for case in cases]
+    responses = quarter_car.simulate_controlled([car for car, _ in built], [controller for _, controller in built],
+                                                stepped, duration_s=duration_s, dt_s=dt_s)
+    return [(_row(road_name, controller_name, response, controller, case.get("max_force_n", MAX_FORCE_N)), response)
+            for case, (_, controller), response in zip(cases, built, responses, strict=True)]
+
+
+def _stepped(road_name: str, road: object | None, seed: int, duration_s: float, dt_s: float) -> roads.SteppedRoad:
+    """The road (by name and seed when not given) on the shared step grid the controllers read r on."""
+    if road is None:
+        road = roads.make_road(road_name, **roads.select_parameters(road_name, seed=seed))
+    return road if isinstance(road, roads.SteppedRoad) else GridRoad(road, duration_s, dt_s)  # type: ignore[arg-type]
+
+
+def _built(controller_name: str, road: roads.SteppedRoad, *, car: quarter_car.QuarterCarParams | None = None,
+           damper: dampers.Damper = dampers.BOUC_WEN_THESIS, gains: PidGains | None = None,
+           max_force_n: float = MAX_FORCE_N, **settings: float) -> tuple[quarter_car.QuarterCarParams, Any]:
+    """The car (the default one when None) and the controller of one run; an unknown setting is refused."""
     unknown = sorted(set(settings) - set(CONTROLLER_SETTINGS))
     if unknown:
         raise ParameterError(f"unknown controller setting; known: {', '.join(CONTROLLER_SETTINGS)}",
                              element=unknown[0])
     car = car or quarter_car.QuarterCarParams()
-    if road is None:
-        road = roads.make_road(road_name, **roads.select_parameters(road_name, seed=seed))
-    if not isinstance(road, roads.SteppedRoad):  # the controller's r(t) is looked up on the shared grid
-        road = GridRoad(road, duration_s, dt_s)
-    controller = build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
-                                  **settings)
-    response = quarter_car.simulate(car, controller.damper, road, duration_s=duration_s, dt_s=dt_s, controller=controller)
-    return _row(road_name, controller_name, response, controller, max_force_n), response
+    return car, build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
+                                 **settings)
 
 
 def _row(road_name: str, name: str, r: quarter_car.Response, controller: object, max_force_n: float) -> StudyRow:

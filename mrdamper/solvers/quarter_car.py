@@ -230,9 +230,41 @@ def _compiled_run(
     (response, ch), = _kernel_responses([car], [damper], road, n, dt, law[0], law[1][None, :],
                                         commands=controller is not None)
     if controller is not None:
-        controller.reset()
-        controller.receive(response.t, {c: ch[c].copy() for c in COMMAND_CHANNELS})  # type: ignore[attr-defined]
+        _deliver(controller, response, ch)
     return response
+
+
+def _deliver(controller: Controller, response: Response, channels: dict[str, np.ndarray]) -> None:
+    """Hand a compiled controller what the kernel recorded of its run (its record starts afresh)."""
+    controller.reset()
+    controller.receive(response.t, {c: channels[c].copy() for c in COMMAND_CHANNELS})  # type: ignore[attr-defined]
+
+
+def simulate_controlled(
+    cars: Sequence[QuarterCarParams], controllers: Sequence[Controller], road: Road, *, duration_s: float,
+    dt_s: float | None = None,
+) -> list[Response]:
+    """:func:`simulate` ("rk4") of each car with its controller and the controller's ``.damper``
+    on one road, in one call of the compiled kernel with the road sampled once: the same
+    Responses and controller records, bit for bit. Every controller must have a compiled form on
+    ``road`` and all the same law (one controller class, e.g. the same name of
+    :func:`~mrdamper.solvers.semi_active.build_controller`); the dampers must be of one model;
+    ``dt_s`` defaults to the first damper's ``recommended_dt_s``."""
+    cars, controllers = list(cars), list(controllers)
+    if not cars or len(cars) != len(controllers):
+        raise ParameterError(f"needs one car per controller, got {len(cars)} cars and {len(controllers)} controllers",
+                             element="cars")
+    car_list = _broadcast("cars", cars, QuarterCarParams)
+    damper_list = [_check_damper(getattr(c, "damper", None)) for c in controllers]
+    first = same_model(damper_list)
+    n, dt = _time_grid(duration_s, first.recommended_dt_s if dt_s is None else dt_s)
+    name, cps = _batch_law(controllers, [road] * len(controllers), damper_list)
+    responses = []
+    for controller, (response, ch) in zip(controllers, _kernel_responses(car_list, damper_list, road, n, dt, name, cps,
+                                                                        commands=True), strict=True):
+        _deliver(controller, response, ch)
+        responses.append(response)
+    return responses
 
 
 def _kernel_responses(
@@ -499,4 +531,6 @@ __all__ = [
     "sample_road",
     "simulate",
     "simulate_batch",
+    "simulate_controlled",
+    "simulate_each",
 ]

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import dampers, quarter_car, roads
+from mrdamper.solvers import control_study, dampers, quarter_car, roads
 from mrdamper.solvers.closed_loop_kernel import compiled_law
 from mrdamper.solvers.semi_active import CONTROLLER_NAMES, build_controller
 
@@ -99,4 +99,54 @@ def test_a_batch_refuses_mixed_laws_and_laws_without_a_compiled_form() -> None:
     other = build_controller("pid", CAR, dampers.BOUC_WEN_THESIS, road=roads.StepRoad(height_m=0.01))
     with pytest.raises(ParameterError) as caught:
         quarter_car.simulate_batch(CAR, other.damper, road, duration_s=0.1, controllers=other)
+    assert caught.value.element == "IdealPid"
+
+
+@pytest.mark.parametrize("name", ["none", "pid", "skyhook-lowpass", "lqr", "groundhook-onoff"])
+def test_controlled_runs_on_one_road_give_each_its_single_run_and_record_bit_for_bit(name: str) -> None:
+    road = control_study.GridRoad(_road("iso-8608"), DURATION_S, DT_S)
+    cars = [CAR, quarter_car.QuarterCarParams(sprung_mass_kg=2000.0), CAR]
+    forces = (2184.0, 1500.0, 3000.0)
+    together = [build_controller(name, car, dampers.BOUC_WEN_THESIS, road=road, max_force_n=force)
+                for car, force in zip(cars, forces, strict=True)]
+    responses = quarter_car.simulate_controlled(cars, together, road, duration_s=DURATION_S, dt_s=DT_S)
+    for car, force, controller, response in zip(cars, forces, together, responses, strict=True):
+        alone = build_controller(name, car, dampers.BOUC_WEN_THESIS, road=road, max_force_n=force)
+        single = quarter_car.simulate(car, alone.damper, road, duration_s=DURATION_S, dt_s=DT_S, controller=alone)
+        for field in ("zs", "zu", "vs", "vu", "damper_force", "sprung_accel", "actuator_force", "damper_command"):
+            np.testing.assert_array_equal(getattr(response, field), getattr(single, field), err_msg=field)
+        ours, reference = controller.record.arrays(), alone.record.arrays()
+        assert ours.keys() == reference.keys()
+        for field, values in reference.items():
+            np.testing.assert_array_equal(ours[field], values, err_msg=field)
+    assert responses[0].zs.max() != responses[1].zs.max()
+
+
+def test_run_many_gives_the_rows_and_responses_of_run_one() -> None:
+    road = _road("sine")
+    cases = [{"car": CAR, "max_force_n": 2000.0, "skyhook_ns_per_m": 3000.0},
+             {"car": quarter_car.QuarterCarParams(sprung_mass_kg=2300.0), "lag_s": 0.02}, {}]
+    runs = control_study.run_many("sine", "skyhook", cases, road=road, duration_s=DURATION_S, dt_s=DT_S)
+    for case, (row, response) in zip(cases, runs, strict=True):
+        single_row, single = control_study.run_one("sine", "skyhook", road=road, duration_s=DURATION_S, dt_s=DT_S,
+                                                   **case)
+        assert row == single_row
+        np.testing.assert_array_equal(response.zs, single.zs)
+    with pytest.raises(ParameterError) as caught:
+        control_study.run_many("sine", "skyhook", [{"skyhook_gain": 1.0}], road=road)
+    assert caught.value.element == "skyhook_gain"
+
+
+def test_controlled_runs_refuse_mismatched_counts_mixed_laws_and_laws_without_a_compiled_form() -> None:
+    road = roads.StepRoad()
+    sky = build_controller("skyhook", CAR, dampers.BOUC_WEN_THESIS, road=road)
+    ground = build_controller("groundhook", CAR, dampers.BOUC_WEN_THESIS, road=road)
+    for cars, controllers, element in (([CAR], [sky, sky], "cars"), ([], [], "cars"),
+                                       ([CAR, CAR], [sky, ground], "controllers")):
+        with pytest.raises(ParameterError) as caught:
+            quarter_car.simulate_controlled(cars, controllers, road, duration_s=0.1)
+        assert caught.value.element == element
+    elsewhere = build_controller("pid", CAR, dampers.BOUC_WEN_THESIS, road=roads.StepRoad(height_m=0.01))
+    with pytest.raises(ParameterError) as caught:
+        quarter_car.simulate_controlled([CAR], [elsewhere], road, duration_s=0.1)
     assert caught.value.element == "IdealPid"
