@@ -97,47 +97,74 @@ def _closed_loop_outcome(row: control_study.StudyRow, response: Response) -> Out
 
 
 def _closed_loop(road: dict[str, float | str], controller: str, duration: float, dt: float, **case: Any) -> Outcome:
+    run = _closed_loop_case(**case)  # before the road: the batch function meets a bad call's errors in this order
     row, response = control_study.run_one(str(road["kind"]), controller, road=make_road(road), duration_s=duration,
-                                          dt_s=dt, **_closed_loop_case(**case))
+                                          dt_s=dt, **run)
     return _closed_loop_outcome(row, response)
 
 
+RUN_INPUTS = ("road", "controller", "duration", "dt")  # what the calls of one kernel call share
+Runs = tuple[dict[str, Any], list[tuple[control_study.StudyRow, Response]]]  # a call's run keywords and its runs
+
+
 def _runs(calls: Sequence[Mapping[str, Any]], case: Callable[..., dict[str, Any]],
-          controllers: Callable[[str], tuple[str, ...]]) -> tuple[list[Any], list[list[tuple[Any, Response]]]]:
-    """The closed-loop runs of a batch of calls: each call's run keywords (``case`` of its inputs
-    but the road, the controller, the duration and the step; an exception where they fail) and,
-    per call, a (row, response) for each controller name ``controllers(call's controller)`` gives.
-    The calls that share a road, a controller, a grid and a damper model run in one kernel call
-    per controller name (control_study.run_many: each run's result depends on its own call alone)."""
-    cases: list[Any] = []
+          controllers: Callable[[str], tuple[str, ...]]) -> list[Runs | Exception]:
+    """The closed-loop runs of a batch of calls: per call, the run's keywords (``case`` of its
+    inputs but :data:`RUN_INPUTS`) and a (row, response) for each controller name
+    ``controllers(call's controller)`` gives, or the exception the call meets. The calls that
+    share a road, a controller, a grid and a damper model run in one kernel call per controller
+    name (control_study.run_many: each run's result depends on its own call alone); when such a
+    group fails, its calls run one by one, so a call that fails fails alone, with its own error."""
+    found: dict[int, Runs | Exception] = {}
+    cases: dict[int, dict[str, Any]] = {}
     groups: dict[tuple, list[int]] = defaultdict(list)
     for i, call in enumerate(calls):
-        rest = {k: v for k, v in call.items() if k not in ("road", "controller", "duration", "dt")}
         try:
-            cases.append(case(**rest))
+            cases[i] = case(**{k: v for k, v in call.items() if k not in RUN_INPUTS})
+            groups[(*(_exact(call[k]) for k in RUN_INPUTS), type(cases[i]["damper"]))].append(i)
         except Exception as err:  # noqa: BLE001 - the evaluator makes it this sample's ERROR
-            cases.append(err)
-            continue
-        key = (repr(sorted(call["road"].items())), call["controller"], call["duration"], call["dt"],
-               type(cases[i]["damper"]))
-        groups[key].append(i)
-    runs: list[list[tuple[Any, Response]]] = [[] for _ in calls]
+            found[i] = err
     for members in groups.values():
-        call = calls[members[0]]
-        road = make_road(call["road"])
-        for name in controllers(call["controller"]):
-            for i, run in zip(members, control_study.run_many(
-                    str(call["road"]["kind"]), name, [cases[i] for i in members], road=road,
-                    duration_s=call["duration"], dt_s=call["dt"]), strict=True):
-                runs[i].append(run)
-    return cases, runs
+        try:
+            runs: list[Any] = _group_runs([calls[i] for i in members], [cases[i] for i in members], controllers)
+        except Exception as err:  # noqa: BLE001 - a call of the group fails: each runs alone and meets its own
+            runs = [err] if len(members) == 1 else [_alone(calls[i], cases[i], controllers) for i in members]
+        for i, run in zip(members, runs, strict=True):
+            found[i] = run if isinstance(run, Exception) else (cases[i], run)
+    return [found[i] for i in range(len(calls))]
+
+
+def _exact(value: object) -> tuple:
+    """A grouping key that tells apart what compares equal but is not the same input (1 and True)."""
+    if isinstance(value, Mapping):
+        return tuple((k, _exact(v)) for k, v in sorted(value.items()))
+    return type(value).__name__, repr(value)
+
+
+def _alone(call: Mapping[str, Any], case: dict[str, Any], controllers: Callable[[str], tuple[str, ...]]
+           ) -> list[tuple[control_study.StudyRow, Response]] | Exception:
+    """One call's runs, or the exception it meets."""
+    try:
+        return _group_runs([call], [case], controllers)[0]
+    except Exception as err:  # noqa: BLE001 - this sample's ERROR
+        return err
+
+
+def _group_runs(calls: Sequence[Mapping[str, Any]], cases: Sequence[dict[str, Any]],
+                controllers: Callable[[str], tuple[str, ...]]) -> list[list[tuple[Any, Response]]]:
+    """The runs of calls that share their :data:`RUN_INPUTS`, one kernel call per controller name."""
+    first = calls[0]
+    road = make_road(first["road"])
+    per_name = [control_study.run_many(str(first["road"]["kind"]), name, cases, road=road,
+                                       duration_s=first["duration"], dt_s=first["dt"])
+                for name in controllers(first["controller"])]
+    return [list(runs) for runs in zip(*per_name, strict=True)]
 
 
 def _closed_loop_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
     """:func:`_closed_loop` of each call (a call whose inputs fail is returned as its exception)."""
-    cases, runs = _runs(calls, _closed_loop_case, lambda controller: (controller,))
-    return [case if isinstance(case, Exception) else _closed_loop_outcome(*run[0])
-            for case, run in zip(cases, runs, strict=True)]
+    return [run if isinstance(run, Exception) else _closed_loop_outcome(*run[1][0])
+            for run in _runs(calls, _closed_loop_case, lambda controller: (controller,))]
 
 
 # the designed damper's force law (PAR-DESIGNED-DAMPER, model/realised.py): what the realizable cases simulate
@@ -199,9 +226,8 @@ def _semi_active_benefit(road: dict[str, float | str], controller: str, duration
 
 def _semi_active_benefit_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
     """:func:`_semi_active_benefit` of each call (a call whose inputs fail is returned as its exception)."""
-    cases, runs = _runs(calls, _benefit_case, lambda controller: (controller, "none"))
-    return [case if isinstance(case, Exception) else _benefit_outcome(run[0], run[1][1], case["car"])
-            for case, run in zip(cases, runs, strict=True)]
+    return [run if isinstance(run, Exception) else _benefit_outcome(run[1][0], run[1][1][1], run[0]["car"])
+            for run in _runs(calls, _benefit_case, lambda controller: (controller, "none"))]
 
 
 def _skyhook_band(sprung_mass: float, spring_stiffness: float) -> dict[str, float]:
@@ -222,7 +248,8 @@ def constraints() -> list[ConstraintBlock]:
                    inputs={"sprung_mass": "kg", "spring_stiffness": "N/m"}, outputs={"corner": "Hz"},
                    equation="f_c = sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi: the body transmissibility "
                             "crosses 1 there for every damping ratio (Karnopp, Crosby and Harwood 1974)"),
-        constraint("ClosedLoopResponse", _closed_loop, batch=_closed_loop_batch, name="Closed-loop Bouc-Wen quarter car",
+        constraint("ClosedLoopResponse", _closed_loop, batch=_closed_loop_batch,
+                   name="Closed-loop Bouc-Wen quarter car",
                    inputs=CLOSED_LOOP_INPUTS, outputs=CLOSED_LOOP_OUTPUTS, defaults=CLOSED_LOOP_DEFAULTS,
                    requires=("dt < duration",),
                    equation="(2.5)-(2.8) with Uc from the controller, nonlinear Bouc-Wen (2.13)-(2.16)"),

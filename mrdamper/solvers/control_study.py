@@ -100,6 +100,7 @@ def run_one(
     :func:`~mrdamper.solvers.semi_active.build_controller` (``lag_s``, ``skyhook_ns_per_m``,
     ``groundhook_ns_per_m``, ``max_current_a``, ``volts_per_amp``); an unknown one is refused.
     """
+    _check_settings(settings)  # before the road: a call wrong in both names its setting, as before run_many
     stepped = _stepped(road_name, road, seed, duration_s, dt_s)
     car, controller = _built(controller_name, stepped, car=car, damper=damper, gains=gains, max_force_n=max_force_n,
                              **settings)
@@ -125,6 +126,14 @@ def run_many(
             for case, (_, controller), response in zip(cases, built, responses, strict=True)]
 
 
+def _check_settings(settings: Mapping[str, float]) -> None:
+    """ParameterError naming the first setting that is not one of :data:`CONTROLLER_SETTINGS`."""
+    unknown = sorted(set(settings) - set(CONTROLLER_SETTINGS))
+    if unknown:
+        raise ParameterError(f"unknown controller setting; known: {', '.join(CONTROLLER_SETTINGS)}",
+                             element=unknown[0])
+
+
 def _stepped(road_name: str, road: object | None, seed: int, duration_s: float, dt_s: float) -> roads.SteppedRoad:
     """The road (by name and seed when not given) on the shared step grid the controllers read r on."""
     if road is None:
@@ -136,10 +145,7 @@ def _built(controller_name: str, road: roads.SteppedRoad, *, car: quarter_car.Qu
            damper: dampers.Damper = dampers.BOUC_WEN_THESIS, gains: PidGains | None = None,
            max_force_n: float = MAX_FORCE_N, **settings: float) -> tuple[quarter_car.QuarterCarParams, Any]:
     """The car (the default one when None) and the controller of one run; an unknown setting is refused."""
-    unknown = sorted(set(settings) - set(CONTROLLER_SETTINGS))
-    if unknown:
-        raise ParameterError(f"unknown controller setting; known: {', '.join(CONTROLLER_SETTINGS)}",
-                             element=unknown[0])
+    _check_settings(settings)
     car = car or quarter_car.QuarterCarParams()
     return car, build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
                                  **settings)

@@ -131,9 +131,13 @@ def test_run_many_gives_the_rows_and_responses_of_run_one() -> None:
         single_row, single = control_study.run_one("sine", "skyhook", road=road, duration_s=DURATION_S, dt_s=DT_S,
                                                    **case)
         assert row == single_row
-        np.testing.assert_array_equal(response.zs, single.zs)
+        for field in ("zs", "zu", "damper_force", "actuator_force", "damper_command"):
+            np.testing.assert_array_equal(getattr(response, field), getattr(single, field), err_msg=field)
     with pytest.raises(ParameterError) as caught:
         control_study.run_many("sine", "skyhook", [{"skyhook_gain": 1.0}], road=road)
+    assert caught.value.element == "skyhook_gain"
+    with pytest.raises(ParameterError) as caught:  # an unknown setting is named before an unknown road
+        control_study.run_one("washboard", "skyhook", duration_s=0.1, skyhook_gain=1.0)
     assert caught.value.element == "skyhook_gain"
 
 
