@@ -35,8 +35,6 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
-from typing import Protocol
 
 import numpy as np
 
@@ -58,67 +56,10 @@ from mrdamper.solvers.closed_loop_kernel import (
     run_kernel,
 )
 from mrdamper.solvers.dampers import KIND_SPENCER, Damper, PassiveDamper, _Damper
+from mrdamper.solvers.responses import BatchResponse, Controller, Response, build_response
 from mrdamper.solvers.roads import Road, sample_steps
 
 STATE_ORDER = ("zs", "vs", "zu", "vu")
-
-
-class Controller(Protocol):
-    """A closed-loop controller: called once per fixed step (zero-order hold)."""
-
-    def reset(self) -> None:
-        """Return to the initial state (the simulation calls it before every run)."""
-        ...
-
-    def __call__(self, t: float, state: np.ndarray) -> tuple[float, float]:
-        """(actuator force Uc in N, damper command v in V) at time t (s) for the state."""
-        ...
-
-
-@dataclass(frozen=True)
-class Response:
-    """Time series of one simulation (all numpy arrays on the grid ``t``, s).
-
-    zs, zu (m), vs, vu (m/s), sprung_accel (m/s^2), damper_force (N, + resists extension),
-    actuator_force Uc (N), road r (m), road_rate (regular part of dr/dt, m/s; a jump's
-    impulse is not in it), suspension_travel zs - zu (m), tire_deflection zu - r (m),
-    internal: the damper's internal states by name, damper_command v (V).
-    """
-
-    t: np.ndarray
-    zs: np.ndarray
-    vs: np.ndarray
-    zu: np.ndarray
-    vu: np.ndarray
-    sprung_accel: np.ndarray
-    damper_force: np.ndarray
-    actuator_force: np.ndarray
-    road: np.ndarray
-    road_rate: np.ndarray
-    suspension_travel: np.ndarray
-    tire_deflection: np.ndarray
-    internal: dict[str, np.ndarray]
-    damper_command: np.ndarray
-
-    @property
-    def relative_velocity(self) -> np.ndarray:
-        """vs - vu (m/s), the damper's velocity."""
-        return self.vs - self.vu
-
-
-@dataclass(frozen=True)
-class BatchResponse:
-    """Recorded channels of a batch: ``signals[name]`` has shape (n_variants, t.size)."""
-
-    t: np.ndarray
-    signals: dict[str, np.ndarray]
-
-    def __getitem__(self, name: str) -> np.ndarray:
-        if name == "suspension_travel":
-            return self.signals["zs"] - self.signals["zu"]
-        if name not in self.signals:
-            raise ParameterError(f"not recorded; recorded: {', '.join(self.signals)}", element=name)
-        return self.signals[name]
 
 
 def _check_damper(damper: object) -> _Damper:
@@ -144,45 +85,6 @@ def sample_road(road: Road, n_steps: int, dt_s: float) -> tuple[np.ndarray, np.n
     (3, n_steps), and the jump of r at each step's start, shape (n_steps,): sampled once per
     road and grid, shared (see :func:`mrdamper.solvers.roads.sample_steps`)."""
     return sample_steps(road, n_steps, dt_s)
-
-
-def _build_response(
-    t: np.ndarray,
-    states: np.ndarray,
-    car: QuarterCarParams,
-    damper: _Damper,
-    road: Road,
-    uc: np.ndarray,
-    v: np.ndarray,
-    sampled: tuple[np.ndarray, np.ndarray, np.ndarray],
-    accel: np.ndarray | None = None,
-    force: np.ndarray | None = None,
-) -> Response:
-    rr, rrd, _ = sampled
-    r = np.append(rr[0], rr[2, -1])
-    rd = np.append(rrd[0], rrd[2, -1])
-    if accel is None or force is None:
-        accel, force = _k.outputs(states, r, rd, uc, v, car.vector(), damper.kind, damper.vector())
-    if not np.all(np.isfinite(states)):
-        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
-    internal = {name: states[:, 4 + i].copy() for i, name in enumerate(damper.internal_names)}
-    zs, vs, zu, vu = (states[:, i].copy() for i in range(4))
-    return Response(
-        t=t,
-        zs=zs,
-        vs=vs,
-        zu=zu,
-        vu=vu,
-        sprung_accel=np.asarray(accel),
-        damper_force=np.asarray(force),
-        actuator_force=uc,
-        road=r,
-        road_rate=rd,
-        suspension_travel=zs - zu,
-        tire_deflection=zu - r,
-        internal=internal,
-        damper_command=v,
-    )
 
 
 def simulate(
@@ -295,7 +197,7 @@ def _kernel_responses(
         else:
             uc, v = np.zeros(n + 1), np.full(n + 1, cp[_k.P_OWN_COMMAND])
         states = rows[: 4 + len(damper.internal_names)].T
-        responses.append((_build_response(t, states, car, damper, road, uc, v, sampled, ch["sprung_accel"],
+        responses.append((build_response(t, states, car, damper, road, uc, v, sampled, ch["sprung_accel"],
                                           ch["damper_force"]), ch))
     return responses
 
@@ -342,7 +244,7 @@ def _closed_loop_rk4(
             break
         _k.rk4_step(x, rr[:, k], rrd[:, k], uc[k], v[k], carv, kind, dp, dt)
     t = np.arange(n + 1) * dt
-    return _build_response(t, states, car, damper, road, uc, v, sampled)
+    return build_response(t, states, car, damper, road, uc, v, sampled)
 
 
 def _reference(
@@ -422,7 +324,7 @@ def _reference(
     if controller is not None:
         # the hold at the last grid point is what the controller says there
         uc_hist[n], v_hist[n] = (float(c) for c in controller(duration, states[n, :size].copy()))
-    return _build_response(t_grid, states, car, damper, road, uc_hist, v_hist, sample_road(road, n, dt))
+    return build_response(t_grid, states, car, damper, road, uc_hist, v_hist, sample_road(road, n, dt))
 
 
 def _broadcast(name: str, value: object, kind: type | tuple[type, ...]) -> list:
