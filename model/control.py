@@ -97,9 +97,10 @@ def _closed_loop_outcome(row: control_study.StudyRow, response: Response) -> Out
 
 
 def _closed_loop(road: dict[str, float | str], controller: str, duration: float, dt: float, **case: Any) -> Outcome:
-    run = _closed_loop_case(**case)  # before the road: the batch function meets a bad call's errors in this order
-    row, response = control_study.run_one(str(road["kind"]), controller, road=make_road(road), duration_s=duration,
-                                          dt_s=dt, **run)
+    run = _closed_loop_case(**case)  # the keywords, the road, the run: the order the batch function meets errors in
+    made = make_road(road)
+    row, response = control_study.run_one(str(road["kind"]), controller, road=made, duration_s=duration, dt_s=dt,
+                                          **run)
     return _closed_loop_outcome(row, response)
 
 
@@ -163,8 +164,20 @@ def _group_runs(calls: Sequence[Mapping[str, Any]], cases: Sequence[dict[str, An
 
 def _closed_loop_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
     """:func:`_closed_loop` of each call (a call whose inputs fail is returned as its exception)."""
-    return [run if isinstance(run, Exception) else _closed_loop_outcome(*run[1][0])
-            for run in _runs(calls, _closed_loop_case, lambda controller: (controller,))]
+    return _outcomes(_runs(calls, _closed_loop_case, lambda controller: (controller,)),
+                     lambda case, runs: _closed_loop_outcome(*runs[0]))
+
+
+def _outcomes(runs: list[Runs | Exception], outcome: Callable[[dict[str, Any], list[Any]], Outcome]
+              ) -> list[Outcome | Exception]:
+    """``outcome(run keywords, runs)`` of each call that ran, or the exception the call met."""
+    found: list[Outcome | Exception] = []
+    for run in runs:
+        try:
+            found.append(run if isinstance(run, Exception) else outcome(*run))
+        except Exception as err:  # noqa: BLE001 - the evaluator makes it this sample's ERROR
+            found.append(err)
+    return found
 
 
 # the designed damper's force law (PAR-DESIGNED-DAMPER, model/realised.py): what the realizable cases simulate
@@ -226,8 +239,8 @@ def _semi_active_benefit(road: dict[str, float | str], controller: str, duration
 
 def _semi_active_benefit_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
     """:func:`_semi_active_benefit` of each call (a call whose inputs fail is returned as its exception)."""
-    return [run if isinstance(run, Exception) else _benefit_outcome(run[1][0], run[1][1][1], run[0]["car"])
-            for run in _runs(calls, _benefit_case, lambda controller: (controller, "none"))]
+    return _outcomes(_runs(calls, _benefit_case, lambda controller: (controller, "none")),
+                     lambda case, runs: _benefit_outcome(runs[0], runs[1][1], case["car"]))
 
 
 def _skyhook_band(sprung_mass: float, spring_stiffness: float) -> dict[str, float]:

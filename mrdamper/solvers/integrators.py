@@ -29,7 +29,11 @@ from ``ref``, the road at the grid points k dt (right-continuous at a jump), as 
 controllers read ``road.elevation(k dt)``.
 
 Everything here is numba-compiled (``cache=True``: the first call in a fresh checkout
-compiles and stores the result in ``__pycache__``). What runs inside the loop is inlined at
+compiles and stores the result in ``__pycache__``), with ``error_model="numpy"``: a division by
+zero gives inf or NaN, as in numpy, and raises nothing. An exception raised in a ``prange``
+thread other than the caller's is lost (that variant's run stops there and the rest of its
+record is never written), so a run that diverges must end in a non-finite state, which its
+callers turn into a SolverError. What runs inside the loop is inlined at
 numba's level (``inline="always"``: the damper laws and their parts, the quarter car
 :func:`car_rates`, the RK4 stages :func:`rk4_stages`): LLVM cannot inline a function that
 numba loaded from its cache, so a plain call stays a call (the damper laws called that way
@@ -68,7 +72,7 @@ CONTROLLER_SIZE = 15
 DELIVERED, LIMITED, REFUSED = 0, 1, 2  # demand met / cut by range or cap / would inject energy
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def hysteresis_rate(z, rate, gamma, beta, a, n):  # noqa: ANN001, ANN201
     """Bouc-Wen evolution dz/dt = -gamma |w| z |z|^(n-1) - beta w |z|^n + A w for w = ``rate``
     ((2.13) with beta * zdot; Spencer 1997 with w = xdot - ydot). n = 1 and 2 avoid pow."""
@@ -82,7 +86,7 @@ def hysteresis_rate(z, rate, gamma, beta, a, n):  # noqa: ANN001, ANN201
     return -gamma * abs(rate) * z * azn1 - beta * rate * azn + a * rate
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def bouc_wen_parts(dp, xr, xd, y):  # noqa: ANN001, ANN201
     """Bouc-Wen force (2.14)-(2.16) as F = off + slope u: (off N, slope N/V) at the state."""
     off = dp[6] * xd + dp[0] * xr + dp[8] * y + dp[1]  # (2.14) with (2.15)-(2.16) at u = 0
@@ -90,7 +94,7 @@ def bouc_wen_parts(dp, xr, xd, y):  # noqa: ANN001, ANN201
     return off, slope
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def spencer_parts(dp, xr, xd, yy, z):  # noqa: ANN001, ANN201
     """Spencer (1997) ydot = (P0 + P1 u) / (D0 + D1 u): (P0, P1, D0, D1) at the state, with
     P = alpha z + c0 xdot + k0 (x - y) and D = c0 + c1 (alpha, c0, c1 affine in u)."""
@@ -99,7 +103,7 @@ def spencer_parts(dp, xr, xd, yy, z):  # noqa: ANN001, ANN201
     return p0, p1, dp[0] + dp[3], dp[1] + dp[4]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def damper_rates(kind, dp, xr, xd, v, s0, s1, s2):  # noqa: ANN001, ANN201, PLR0913
     """Damper force F (N) and the rates of its internal states (s0, s1, s2) at relative
     displacement ``xr`` (m), velocity ``xd`` (m/s) and command ``v`` (V): (F, ds0, ds1, ds2)."""
@@ -124,7 +128,7 @@ def damper_rates(kind, dp, xr, xd, v, s0, s1, s2):  # noqa: ANN001, ANN201, PLR0
     return f, ydot, dz, -dp[13] * (s2 - v)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR0913
     """The damper force as a function of its command at the present state:
     F(u) = (n0 + n1 u + n2 u^2) / (d0 + d1 u), returned as (n0, n1, n2, d0, d1).
@@ -149,7 +153,7 @@ def command_polynomial(kind, dp, xr, xd, s0, s1):  # noqa: ANN001, ANN201, PLR09
     return f, 0.0, 0.0, 1.0, 0.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def car_rates(car, kind, dp, zs, vs, zu, vu, s0, s1, s2, r, rdot, uc, v):  # noqa: ANN001, ANN201, PLR0913
     """The quarter car (2.5)-(2.8) at a state given as scalars: zs, zu (m), vs, vu (m/s), the
     damper's internal states s0..s2, road r (m) and rdot (m/s), actuator force ``uc`` (N),
@@ -171,7 +175,7 @@ def car_rates(car, kind, dp, zs, vs, zu, vu, s0, s1, s2, r, rdot, uc, v):  # noq
     return acc_s, acc_u, f, ds0, ds1, ds2
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def derivative(x, r, rdot, uc, v, car, kind, dp, out):  # noqa: ANN001, ANN201, PLR0913
     """Write dx/dt into ``out`` and return (sprung acceleration m/s^2, damper force N).
 
@@ -187,7 +191,7 @@ def derivative(x, r, rdot, uc, v, car, kind, dp, out):  # noqa: ANN001, ANN201, 
     return acc_s, f
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def rk4_stages(car, kind, dp, dt, rm, rdm, re, rde, uc, v, zs, vs, zu, vu, s0, s1, s2, a1, b1, c1, e1, g1):  # noqa: ANN001, ANN201, PLR0913
     """One classical RK4 step (dt in s) of the state (zs, vs, zu, vu, s0, s1, s2) (m, m/s,
     internal states) from its first stage k1 = (vs, a1, vu, b1, c1, e1, g1) (:func:`car_rates`
@@ -217,7 +221,7 @@ def rk4_stages(car, kind, dp, dt, rm, rdm, re, rde, uc, v, zs, vs, zu, vu, s0, s
     return zs + w * q0, vs + w * q1, zu + w * q2, vu + w * q3, s0 + w * q4, s1 + w * q5, s2 + w * q6
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def rk4_step(x, r3, rd3, uc, v, car, kind, dp, dt):  # noqa: ANN001, ANN201, PLR0913
     """One classical RK4 step (dt in s) of the state ``x`` in place; r3/rd3 = road (m, m/s) at
     (start, middle, end-of-step left limit), ``uc`` the actuator force (N), ``v`` the damper
@@ -227,7 +231,7 @@ def rk4_step(x, r3, rd3, uc, v, car, kind, dp, dt):  # noqa: ANN001, ANN201, PLR
                                                           x[1], x[2], x[3], x[4], x[5], x[6], a1, b1, c1, e1, g1)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def _smallest_root(a2, a1, a0, hi):  # noqa: ANN001, ANN201
     """Smallest root of a2 u^2 + a1 u + a0 in [0, hi], or -1 if none (numerically stable)."""
     scale = abs(a1) + abs(a0) + abs(a2) * hi
@@ -250,12 +254,12 @@ def _smallest_root(a2, a1, a0, hi):  # noqa: ANN001, ANN201
     return -1.0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, inline="always", error_model="numpy")
 def _rational(n0, n1, n2, d0, d1, u):  # noqa: ANN001, ANN201, PLR0913
     return (n0 + n1 * u + n2 * u * u) / (d0 + d1 * u)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def mr_command(wanted, x, kind, dp, v_max, force_cap):  # noqa: ANN001, ANN201
     """Inverse damper model: the command (V) giving the force increment ``wanted`` (N, damper
     sign) at the state ``x``; returns (command V, increment delivered N, status, the 0 V force N).
@@ -296,7 +300,7 @@ def mr_command(wanted, x, kind, dp, v_max, force_cap):  # noqa: ANN001, ANN201
     return u, _rational(n0, n1, n2, d0, d1, u) - off, status, off
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def control(ck, cp, kind, dp, x, r, t, t_prev, pid):  # noqa: ANN001, ANN201, PLR0913
     """One controller sample at time t (s) with reference r (m): (U_c N, command V, demand N,
     current A, increment N, commanded damper force N, status). ``pid`` = [integral of the
@@ -335,7 +339,7 @@ def control(ck, cp, kind, dp, x, r, t, t_prev, pid):  # noqa: ANN001, ANN201, PL
     return 0.0, volts, demand, volts / cp[P_VOLTS_PER_AMP], inc, off + inc, status
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out):  # noqa: ANN001, ANN201, PLR0913
     """Integrate one variant from state ``x`` over the sampled road; record into ``out``.
 
@@ -379,7 +383,7 @@ def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, ch
     x[0], x[1], x[2], x[3], x[4], x[5], x[6] = zs, vs, zu, vu, s0, s1, s2
 
 
-@numba.njit(cache=True, parallel=True)
+@numba.njit(cache=True, parallel=True, error_model="numpy")
 def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out):  # noqa: ANN001, ANN201, PLR0913
     """Integrate every variant j (rows of x0, cars, dps, cps) over the road road_index[j].
 
@@ -398,7 +402,7 @@ def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive,
             out[j])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def outputs(states, r, rdot, uc, v, car, kind, dp):  # noqa: ANN001, ANN201
     """Sprung acceleration and damper force for each row of ``states`` (n, STATE_SIZE)."""
     n = states.shape[0]
@@ -412,7 +416,7 @@ def outputs(states, r, rdot, uc, v, car, kind, dp):  # noqa: ANN001, ANN201
     return acc, force
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, error_model="numpy")
 def piston_rk4(kind, dp, s, xs, vs, cmd, dt, every, force, states):  # noqa: ANN001, ANN201, PLR0913
     """Damper driven by a prescribed displacement: RK4 of its internal states ``s`` (3,).
 

@@ -9,7 +9,9 @@ import math
 import numpy as np
 import pytest
 
+from mrdamper.errors import ParameterError, SolverError
 from mrdamper.robust.batch import nominal
+from mrdamper.solvers import quarter_car
 from mrdamper.sysml.evaluator import NodeStatus
 
 BLOCKS = ("ClosedLoopResponse", "ClosedLoopStepResponse", "SemiActiveBenefit")
@@ -116,3 +118,58 @@ def test_a_call_with_impossible_inputs_is_its_own_error_and_the_others_are_compu
         together = block.batch_function(calls)
         for call, outcome in zip(calls, together, strict=True):
             _same_or_same_error(outcome, alone if call is bad else block.function(**good))
+
+
+def _on_sine(base, block_id: str, controller: str) -> dict:
+    return {**_short(next(c for c in _calls(base, block_id) if c["road"]["kind"] == "sine")), "controller": controller}
+
+
+@pytest.mark.parametrize("block_id", ["ClosedLoopResponse", "SemiActiveBenefit"])
+def test_an_mr_run_that_diverges_is_its_own_error_wherever_it_sits_in_its_kernel_call(base, block_id: str) -> None:
+    """The actuator's inverse model divides by a coefficient of the diverged state: inside the
+    kernel's prange that must give a non-finite state, not an exception a worker thread loses
+    (which left that run's record unwritten and came back as an ordinary outcome)."""
+    block = base.project.model.element(block_id)
+    good = _on_sine(base, block_id, "skyhook")
+    bad = {**good, "tire_stiffness": 1e12}
+    alone = _outcome_or_error(block.function, bad)
+    assert isinstance(alone, SolverError)
+    expected = block.function(**good)
+    for calls in ([good, good, bad], [good, bad, good], [bad, good, good, good], [good, good, good, bad]):
+        for call, outcome in zip(calls, block.batch_function(calls), strict=True):
+            _same_or_same_error(outcome, alone if call is bad else expected)
+
+
+def test_a_call_whose_outcome_fails_is_its_own_error(base) -> None:
+    """A sine road of 1e-200 m: the uncontrolled comfort is 0, and the gain has no baseline."""
+    block = base.project.model.element("SemiActiveBenefit")
+    good = _on_sine(base, "SemiActiveBenefit", "skyhook-lowpass")
+    tiny = {**good, "road": {**good["road"], "amplitude": 1e-200}}
+    alone = _outcome_or_error(block.function, tiny)
+    assert isinstance(alone, ParameterError)
+    together = block.batch_function([good, tiny, good])
+    _same_or_same_error(together[1], alone)
+    _same(together[0], block.function(**good))
+
+
+@pytest.mark.parametrize(("block_id", "per_group"), [("ClosedLoopResponse", 1), ("SemiActiveBenefit", 2)])
+def test_the_calls_that_share_a_road_controller_and_grid_run_in_one_kernel_call_each(
+        base, block_id: str, per_group: int, monkeypatch: pytest.MonkeyPatch) -> None:
+    block = base.project.model.element(block_id)
+    calls = _calls(base, block_id)  # one controller, a road each
+    varied = [{**c, "sprung_mass": m * c["sprung_mass"]} for c in calls for m in (0.9, 1.0, 1.1)]
+    kernel_calls = []
+    run_kernel = quarter_car.run_kernel
+    monkeypatch.setattr(quarter_car, "run_kernel",
+                        lambda *a, **k: kernel_calls.append(a[0].shape[0]) or run_kernel(*a, **k))
+    block.batch_function(varied)
+    assert kernel_calls == [3] * (per_group * len(calls))
+
+
+def test_inputs_that_compare_equal_but_differ_are_not_one_kernel_call(base) -> None:
+    """A seed of False is refused alone; grouped with the seed 0.0 it would have run as that."""
+    block = base.project.model.element("ClosedLoopResponse")
+    good = _short(next(c for c in _calls(base, "ClosedLoopResponse") if "seed" in c["road"]))
+    calls = [{**good, "road": {**good["road"], "seed": 0.0}}, {**good, "road": {**good["road"], "seed": False}}]
+    for call, outcome in zip(calls, block.batch_function(calls), strict=True):
+        _same_or_same_error(outcome, _outcome_or_error(block.function, call))
