@@ -18,7 +18,7 @@ from typing import Protocol, runtime_checkable
 
 import numpy as np
 
-from mrdamper.errors import ParameterError
+from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import integrators as _k
 from mrdamper.solvers.dampers import _Damper
 from mrdamper.solvers.roads import Road, sample_steps
@@ -129,7 +129,9 @@ def run_kernel(
 ) -> np.ndarray:
     """Run the compiled loop for every variant (rows of ``cars`` and ``cps``, one damper
     each, all of one model; ``controller`` a key of ``integrators.CONTROLLER_CODES``) and
-    return the recorded channels (n_var, n_chans, n_rec)."""
+    return the recorded channels (n_var, n_chans, n_rec). SolverError when a variant's state
+    at the end of its run is not finite (it diverged, or its run did not finish), whatever
+    channels are recorded."""
     n_steps = roads.rr.shape[2]
     if not len(damper_list) == cars.shape[0] == cps.shape[0] == roads.road_index.size:  # the kernel indexes them all
         raise ParameterError(f"variant counts differ: {len(damper_list)} dampers, {cars.shape[0]} cars, "
@@ -137,10 +139,14 @@ def run_kernel(
     x0 = np.stack([initial_state(d) for d in damper_list])
     dps = np.stack([d.vector() for d in damper_list])
     out = np.empty((len(damper_list), len(chans), n_steps // record_every + 1))
+    final = np.full(x0.shape, np.nan)  # each run writes its last state: NaN left means it did not finish
     _k.batch(
         x0, cars, damper_list[0].kind, dps, _k.CONTROLLER_CODES[controller], cps, roads.road_index, roads.rr,
         roads.rrd, roads.dr, roads.ref, roads.impulsive, dt_s, record_every, np.array(chans, dtype=np.int64), out,
+        final,
     )
+    if not np.all(np.isfinite(final)):
+        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
     return out
 
 

@@ -384,7 +384,7 @@ def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, ch
 
 
 @numba.njit(cache=True, parallel=True, error_model="numpy")
-def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out):  # noqa: ANN001, ANN201, PLR0913
+def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive, dt, rec_every, chans, out, final):  # noqa: ANN001, ANN201, PLR0913
     """Integrate every variant j (rows of x0, cars, dps, cps) over the road road_index[j].
 
     x0: (n_var, STATE_SIZE) initial states; cars: (n_var, CAR_SIZE) car vectors; ``kind``:
@@ -392,7 +392,8 @@ def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive,
     (:data:`CONTROLLER_CODES`), cps: (n_var, CONTROLLER_SIZE); rr/rrd: (n_roads, 3, n_steps)
     m and m/s; dr: (n_roads, n_steps) m; ref: (n_roads, n_steps + 1) m; impulsive: (n_roads,);
     dt: the step (s). Writes channels ``chans`` every ``rec_every`` steps into out (n_var,
-    n_chans, n_rec).
+    n_chans, n_rec) and each variant's state at the end of its run into final (n_var,
+    STATE_SIZE): a row the caller filled with NaN stays NaN for a run that did not finish.
     """
     n_var = x0.shape[0]
     for j in numba.prange(n_var):
@@ -400,6 +401,7 @@ def batch(x0, cars, kind, dps, ck, cps, road_index, rr, rrd, dr, ref, impulsive,
         ri = road_index[j]
         run(x, cars[j], kind, dps[j], ck, cps[j], rr[ri], rrd[ri], dr[ri], ref[ri], impulsive[ri], dt, rec_every, chans,
             out[j])
+        final[j, :] = x
 
 
 @numba.njit(cache=True, error_model="numpy")

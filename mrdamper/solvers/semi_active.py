@@ -45,7 +45,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import dampers
+from mrdamper.solvers import _checks, dampers
 from mrdamper.solvers import integrators as _k
 from mrdamper.solvers.car import transmissibility_crossover_hz
 from mrdamper.solvers.closed_loop_kernel import actuator_vector, open_loop_vector
@@ -140,6 +140,10 @@ class MrActuator:
     max_current_a: float = MAX_CURRENT_A
     volts_per_amp: float = VOLTS_PER_AMP
     max_force_n: float = MAX_FORCE_N
+
+    def __post_init__(self) -> None:
+        for name in ("max_current_a", "volts_per_amp"):  # the kernel divides by volts_per_amp
+            _checks.positive(name, getattr(self, name))
 
     def off_force(self, state: np.ndarray) -> float:
         """Damper force (N) at u = 0 in ``state``: the passive part, (2.14) with u = 0."""

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from mrdamper.errors import ParameterError
+from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import control_study, dampers, quarter_car, roads
 from mrdamper.solvers.closed_loop_kernel import compiled_law
 from mrdamper.solvers.semi_active import CONTROLLER_NAMES, build_controller
@@ -154,3 +154,24 @@ def test_controlled_runs_refuse_mismatched_counts_mixed_laws_and_laws_without_a_
     with pytest.raises(ParameterError) as caught:
         quarter_car.simulate_controlled([CAR], [elsewhere], road, duration_s=0.1)
     assert caught.value.element == "IdealPid"
+
+
+@pytest.mark.parametrize("record", [("damper_command", "current", "actuator_status"), ("zs",)])
+def test_a_run_that_diverges_is_a_solver_error_whatever_channels_are_recorded(record: tuple[str, ...]) -> None:
+    """The kernel's final states are checked, not only the recorded channels: a controller's
+    command stays finite (0 V) while the car's state has gone to NaN."""
+    road = _road("sine")
+    cars = [CAR, quarter_car.QuarterCarParams(tire_stiffness_n_per_m=1e12)]
+    controllers = [build_controller("skyhook", car, dampers.BOUC_WEN_THESIS, road=road) for car in cars]
+    with pytest.raises(SolverError) as caught:
+        quarter_car.simulate_batch(cars, [c.damper for c in controllers], road, duration_s=1.0, dt_s=DT_S,
+                                   record=record, controllers=controllers)
+    assert caught.value.element == "dt_s"
+
+
+@pytest.mark.parametrize("setting", ["volts_per_amp", "max_current_a"])
+@pytest.mark.parametrize("value", [0.0, -1.0, float("nan")])
+def test_an_mr_actuator_needs_a_positive_command_range(setting: str, value: float) -> None:
+    with pytest.raises(ParameterError) as caught:
+        build_controller("skyhook", CAR, dampers.BOUC_WEN_THESIS, road=roads.StepRoad(), **{setting: value})
+    assert caught.value.element == setting
