@@ -102,8 +102,8 @@ def run_one(
     """
     _check_settings(settings)  # before the road: a call wrong in both names its setting, as before run_many
     stepped = _stepped(road_name, road, seed, duration_s, dt_s)
-    car, controller = _built(controller_name, stepped, car=car, damper=damper, gains=gains, max_force_n=max_force_n,
-                             **settings)
+    car, controller, _ = _built(controller_name, stepped, car=car, damper=damper, gains=gains,
+                                max_force_n=max_force_n, **settings)
     response = quarter_car.simulate(car, controller.damper, stepped, duration_s=duration_s, dt_s=dt_s,
                                     controller=controller)
     return _row(road_name, controller_name, response, controller, max_force_n), response
@@ -120,10 +120,10 @@ def run_many(
     (:func:`~mrdamper.solvers.quarter_car.simulate_controlled`)."""
     stepped = _stepped(road_name, road, seed, duration_s, dt_s)
     built = [_built(controller_name, stepped, **case) for case in cases]
-    responses = quarter_car.simulate_controlled([car for car, _ in built], [controller for _, controller in built],
-                                                stepped, duration_s=duration_s, dt_s=dt_s)
-    return [(_row(road_name, controller_name, response, controller, case.get("max_force_n", MAX_FORCE_N)), response)
-            for case, (_, controller), response in zip(cases, built, responses, strict=True)]
+    cars, controllers = [run[0] for run in built], [run[1] for run in built]
+    responses = quarter_car.simulate_controlled(cars, controllers, stepped, duration_s=duration_s, dt_s=dt_s)
+    return [(_row(road_name, controller_name, response, controller, max_force_n), response)
+            for (_, controller, max_force_n), response in zip(built, responses, strict=True)]
 
 
 def _check_settings(settings: Mapping[str, float]) -> None:
@@ -143,12 +143,14 @@ def _stepped(road_name: str, road: object | None, seed: int, duration_s: float, 
 
 def _built(controller_name: str, road: roads.SteppedRoad, *, car: quarter_car.QuarterCarParams | None = None,
            damper: dampers.Damper = dampers.BOUC_WEN_THESIS, gains: PidGains | None = None,
-           max_force_n: float = MAX_FORCE_N, **settings: float) -> tuple[quarter_car.QuarterCarParams, Any]:
-    """The car (the default one when None) and the controller of one run; an unknown setting is refused."""
+           max_force_n: float = MAX_FORCE_N, **settings: float) -> tuple[quarter_car.QuarterCarParams, Any, float]:
+    """The car (the default one when None), the controller and the force range (N) of one run; an
+    unknown setting is refused."""
     _check_settings(settings)
     car = car or quarter_car.QuarterCarParams()
-    return car, build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
-                                 **settings)
+    controller = build_controller(controller_name, car, damper, road=road, gains=gains, max_force_n=max_force_n,
+                                  **settings)
+    return car, controller, max_force_n
 
 
 def _row(road_name: str, name: str, r: quarter_car.Response, controller: object, max_force_n: float) -> StudyRow:
