@@ -145,9 +145,15 @@ def run_kernel(
         roads.rrd, roads.dr, roads.ref, roads.impulsive, dt_s, record_every, np.array(chans, dtype=np.int64), out,
         final,
     )
-    if not np.all(np.isfinite(final)):
-        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
+    require_finite(final)
     return out
+
+
+def require_finite(*arrays: np.ndarray) -> None:
+    """SolverError naming ``dt_s`` unless every value of ``arrays`` (a run's states or recorded
+    channels) is finite: the run diverged, most often because its step is too long for the car."""
+    if not all(np.all(np.isfinite(a)) for a in arrays):
+        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
 
 
 def needs_reference(controller: str) -> bool:

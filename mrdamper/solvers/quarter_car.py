@@ -53,6 +53,7 @@ from mrdamper.solvers.closed_loop_kernel import (
     initial_state,
     needs_reference,
     open_loop_vector,
+    require_finite,
     run_kernel,
 )
 from mrdamper.solvers.dampers import KIND_SPENCER, Damper, PassiveDamper, _Damper
@@ -395,8 +396,7 @@ def simulate_batch(
         SampledRoads.of(road_list, n, dt, reference=needs_reference(name)), dt, _record_every(record_every), chans,
     )
     undefined = _k.CHANNELS.index("demand")  # NaN by definition for the on-off laws
-    if not all(np.all(np.isfinite(out[:, i])) for i, ch in enumerate(chans) if ch != undefined):
-        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
+    require_finite(*(out[:, i] for i, ch in enumerate(chans) if ch != undefined))
     t = np.arange(out.shape[2]) * dt * record_every
     return BatchResponse(t=t, signals={name: out[:, i, :] for i, name in enumerate(record)})
 

@@ -11,9 +11,10 @@ from typing import Protocol
 
 import numpy as np
 
-from mrdamper.errors import ParameterError, SolverError
+from mrdamper.errors import ParameterError
 from mrdamper.solvers import integrators as _k
 from mrdamper.solvers.car import QuarterCarParams
+from mrdamper.solvers.closed_loop_kernel import require_finite
 from mrdamper.solvers.dampers import _Damper
 from mrdamper.solvers.roads import Road
 
@@ -97,8 +98,7 @@ def build_response(
     rd = np.append(rrd[0], rrd[2, -1])
     if accel is None or force is None:
         accel, force = _k.outputs(states, r, rd, uc, v, car.vector(), damper.kind, damper.vector())
-    if not np.all(np.isfinite(states)):
-        raise SolverError("the simulation produced a non-finite state; reduce dt_s", element="dt_s")
+    require_finite(states)
     internal = {name: states[:, 4 + i].copy() for i, name in enumerate(damper.internal_names)}
     zs, vs, zu, vu = (states[:, i].copy() for i in range(4))
     return Response(
