@@ -3,15 +3,15 @@
 Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--repeat K] [--full]``:
 
 1. the cost of one sample of a batch against one warm deterministic evaluation (numba kernels
-   compiled, no cached result) of every requirement, in this process on one numba thread (as a
-   study's worker runs; medians of ``K`` evaluations and of ``K`` batches), with nothing held and
-   with the study's held usages (the PID design, the skyhook band), against the target (within
-   3 x the warm evaluation divided by the number of requirements), and the share of a sample
-   the FEM cross-check of the magnetics takes (the usages typed ``MagneticsCrossCheck``: three
-   currents of one geometry), in one batch and in a loop of one evaluation per sample; where a
-   sample's time goes, block by block; and the time of the compiled quarter-car RK4 loops alone,
-   per sample (the floor no batching of the rest can go below) against the same target, and by
-   damper model and controller;
+   compiled, no cached result) of every requirement, both in this process on one numba thread and
+   with freed memory kept for reuse, as a study's worker runs (medians of ``K`` evaluations and of
+   ``K`` batches), with nothing held and with the study's held usages (the PID design, the skyhook
+   band), against the target (within 3 x the warm evaluation divided by the number of
+   requirements), and the share of a sample the FEM cross-check of the magnetics takes (the usages
+   typed ``MagneticsCrossCheck``: three currents of one geometry), in one batch and in a loop of
+   one evaluation per sample; where a sample's time goes, block by block; and the time of the
+   compiled quarter-car RK4 loops alone, per sample (the floor no batching of the rest can go
+   below) against the same target, and by damper model and controller;
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
    and the nominal design evaluated before the clock starts, the start-up printed apart), the
@@ -38,6 +38,7 @@ cli.limit_blas_threads()  # as the command line does, before numpy loads
 
 import numpy as np  # noqa: E402
 
+from mrdamper.robust.allocator import keep_freed_memory  # noqa: E402
 from mrdamper.robust.batch import (  # noqa: E402
     BatchTask,
     ResultStore,
@@ -79,6 +80,7 @@ def per_sample_cost(count: int, repeat: int = 3) -> None:
     import numba  # noqa: PLC0415 - loaded by the model anyway
 
     numba.set_num_threads(1)
+    keep_freed_memory()  # as every task of a study does
     started = time.perf_counter()
     base = nominal(None, None)
     print(f"load + nominal evaluation: {time.perf_counter() - started:.1f} s "

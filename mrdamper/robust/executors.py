@@ -25,7 +25,9 @@ Memory: Dask starts its worker processes with ``MALLOC_TRIM_THRESHOLD_=65536`` (
 and turns off glibc's adaptive mmap threshold, so every temporary array of the field solver's
 Newton steps is mapped and faulted in afresh. The local cluster starts its workers without it
 (glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
-it, with 5 x the page faults (61,000 against 12,000 a sample).
+it, with 5 x the page faults (61,000 against 12,000 a sample). Every task, and a serial study,
+then also fixes glibc's thresholds so that freed memory is kept for reuse
+(:func:`~mrdamper.robust.allocator.keep_freed_memory`), on any cluster.
 
 Profiler: a Dask worker's event loop samples the stack of the thread that runs the task every
 10 ms, for the dashboard's profile page. The
@@ -51,6 +53,7 @@ from typing import Any
 
 from mrdamper.atomic import handler_during
 from mrdamper.errors import MrdamperError
+from mrdamper.robust.allocator import keep_freed_memory
 from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, warm
 
 SERIAL = "serial"
@@ -93,6 +96,7 @@ def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, wor
         return []
     report = progress or (lambda done, total: None)
     if scheduler == SERIAL:
+        keep_freed_memory()
         results = []
         for task in tasks:
             results.append(evaluate_batch(task))
@@ -169,11 +173,13 @@ def _workers_ignore_ctrl_c() -> Iterator[None]:
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:
-    """:func:`~mrdamper.robust.batch.evaluate_batch` on one numba thread (the function a Dask task
-    runs): numba's thread count is per calling thread, so it is set here, in the thread that runs
+    """:func:`~mrdamper.robust.batch.evaluate_batch` on one numba thread, with freed memory kept
+    for reuse (:func:`~mrdamper.robust.allocator.keep_freed_memory`): the function a Dask task
+    runs. numba's thread count is per calling thread, so it is set here, in the thread that runs
     the batch, whatever the worker's environment says."""
     import numba  # noqa: PLC0415 - loaded by the model anyway
 
+    keep_freed_memory()
     if numba.get_num_threads() != 1:
         numba.set_num_threads(1)
     return evaluate_batch(task)
