@@ -3,18 +3,24 @@ reuse instead of being handed back to the system and faulted in again.
 
 A sample allocates and frees the same large arrays over and over: each simulation's record (up to
 25 MB for a batch of 8), the field solver's Newton arrays, the metrics' filtered series. glibc
-maps an allocation above its mmap threshold afresh and gives the free memory at the top of its
-heap back once there is more than its trim threshold. Both thresholds adapt (up to 32 MB and
-64 MB), but a batch's working set swings by more than that, so the pages are faulted in and
-zeroed again in every batch: about 3,300 page faults a sample and 6-9 ms of system time (of
-120-180 ms) on 2026-12-25. :func:`keep_freed_memory` fixes the mmap threshold at glibc's largest
-and the trim threshold at :data:`TRIM_THRESHOLD_BYTES`: about 100 faults a sample, for a peak
-resident size about 7 % larger (553 against 518 MB in one process). Results are unchanged: only
-where the memory comes from changes.
+maps an allocation above its mmap threshold afresh and gives free memory back to the system: at
+the top of the main heap beyond its trim threshold, and in a thread's arena (where a Dask task
+runs) every 64 MiB heap that falls empty, unless the top pad asks to keep it. The thresholds
+adapt (up to 32 MB and 64 MB), but a batch's working set swings by more than that, so the pages
+are faulted in and zeroed again in every batch. :func:`keep_freed_memory` fixes the three
+settings (:data:`SETTINGS`). Measured on 2026-12-25 in one process, batches of 8 (120-220 ms a
+sample), page faults and system time a sample:
 
-Dask's own workers start with ``MALLOC_TRIM_THRESHOLD_=65536`` (see
-:mod:`mrdamper.robust.executors`); the setting here is made at run time, so it holds on a worker
-started by ``dask worker`` as well as on the local cluster's.
+- glibc's adaptive defaults (the local cluster's workers), the main thread: about 3,300 and
+  6-9 ms; with the settings about 100 and 0-0.5 ms;
+- Dask's ``MALLOC_TRIM_THRESHOLD_=65536`` (what ``dask worker`` starts with), in a thread as a
+  task runs: about 27,000 and 70-80 ms; with the thresholds alone 3,000-4,500 and 9-21 ms, with
+  the top pad as well 100-1,300 and 0-3.5 ms.
+
+The peak resident size grows by about 8 % (556-558 against 513-518 MB). Results are unchanged:
+only where the memory comes from changes. The settings are made at run time, so they hold on a
+worker started by ``dask worker`` as well as on the local cluster's (see
+:mod:`mrdamper.robust.executors`).
 """
 
 from __future__ import annotations
@@ -24,27 +30,30 @@ import functools
 import platform
 import sys
 
-#: glibc's largest mmap threshold on a 64-bit system (DEFAULT_MMAP_THRESHOLD_MAX): larger
-#: allocations are always mapped afresh.
+#: The mmap threshold (bytes): the largest mallopt(3) documents for 64-bit systems (newer glibc
+#: takes more); a larger allocation is mapped afresh each time.
 MMAP_THRESHOLD_BYTES = 32 * 2**20
-#: Free memory at the top of the heap kept for reuse before any is handed back.
+#: Free memory at the top of the main heap kept for reuse before any is handed back (bytes).
 TRIM_THRESHOLD_BYTES = 2**30
-_M_TRIM_THRESHOLD, _M_MMAP_THRESHOLD = -1, -3  # <malloc.h>
+#: Memory kept beyond what is in use when a heap shrinks (bytes): one thread heap's worth.
+TOP_PAD_BYTES = 64 * 2**20
+#: mallopt's parameter numbers (<malloc.h>) and the values set.
+SETTINGS = {"M_TRIM_THRESHOLD": (-1, TRIM_THRESHOLD_BYTES), "M_TOP_PAD": (-2, TOP_PAD_BYTES),
+            "M_MMAP_THRESHOLD": (-3, MMAP_THRESHOLD_BYTES)}
 
 
 @functools.cache
 def keep_freed_memory() -> bool:
-    """Set this process's glibc thresholds (:data:`MMAP_THRESHOLD_BYTES`,
-    :data:`TRIM_THRESHOLD_BYTES`), once; whether glibc took them (False where the C library is
-    not glibc, which is then left as it is)."""
+    """Make :data:`SETTINGS` in this process (once, each on its own): whether glibc took every
+    one. False, with nothing changed, where the C library is not glibc."""
     if not sys.platform.startswith("linux") or platform.libc_ver()[0] != "glibc":
         return False
     mallopt = getattr(ctypes.CDLL(None), "mallopt", None)
     if mallopt is None:
         return False
     mallopt.argtypes, mallopt.restype = (ctypes.c_int, ctypes.c_int), ctypes.c_int
-    return mallopt(_M_MMAP_THRESHOLD, MMAP_THRESHOLD_BYTES) == 1 and mallopt(_M_TRIM_THRESHOLD,
-                                                                            TRIM_THRESHOLD_BYTES) == 1
+    taken = [mallopt(number, value) == 1 for number, value in SETTINGS.values()]
+    return all(taken)
 
 
-__all__ = ["MMAP_THRESHOLD_BYTES", "TRIM_THRESHOLD_BYTES", "keep_freed_memory"]
+__all__ = ["MMAP_THRESHOLD_BYTES", "SETTINGS", "TOP_PAD_BYTES", "TRIM_THRESHOLD_BYTES", "keep_freed_memory"]

@@ -26,7 +26,7 @@ and turns off glibc's adaptive mmap threshold, so every temporary array of the f
 Newton steps is mapped and faulted in afresh. The local cluster starts its workers without it
 (glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
 it, with 5 x the page faults (61,000 against 12,000 a sample). Every task, and a serial study,
-then also fixes glibc's thresholds so that freed memory is kept for reuse
+then also makes glibc's settings that keep freed memory for reuse
 (:func:`~mrdamper.robust.allocator.keep_freed_memory`), on any cluster.
 
 Profiler: a Dask worker's event loop samples the stack of the thread that runs the task every
@@ -91,7 +91,9 @@ def describe(scheduler: str | None, workers: int | None) -> str:
 
 def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, workers: int | None = None,
                 progress: Progress | None = None) -> list[BatchResult]:
-    """Evaluate every batch; results in the order of ``tasks``."""
+    """Evaluate every batch; results in the order of ``tasks``. A serial run sets this process's
+    allocator for the rest of its life (:func:`~mrdamper.robust.allocator.keep_freed_memory`),
+    as every Dask task sets its worker's."""
     if not tasks:
         return []
     report = progress or (lambda done, total: None)

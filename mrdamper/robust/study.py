@@ -107,8 +107,9 @@ def run_study(root: Path | None = None, variant: str | None = None, *, study_fil
               scheduler: str | None = None,
               workers: int | None = None, progress: Progress | None = None) -> StudyResult:
     """Run a study (default ``<project>/robustness/default.yaml``) with the plan's sample count,
-    seed and method unless given; ``scheduler`` is ``"serial"``, None (a local Dask cluster of ``workers``
-    processes) or the address of a Dask scheduler."""
+    seed and method unless given; ``scheduler`` is ``"serial"`` (in this process, whose allocator then
+    keeps freed memory for reuse: :func:`~mrdamper.robust.allocator.keep_freed_memory`), None (a
+    local Dask cluster of ``workers`` processes) or the address of a Dask scheduler."""
     started = time.perf_counter()
     key = None if root is None else str(Path(root).resolve())
     project = loaded(key, variant)  # the study is checked before the model is evaluated

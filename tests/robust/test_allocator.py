@@ -1,23 +1,29 @@
-"""The study's allocator setting: freed memory is reused, not faulted in again."""
+"""The study's allocator settings: freed memory is reused, not faulted in again."""
 
 from __future__ import annotations
 
+import ctypes
 import json
+import os
 import platform
 import subprocess
 import sys
+import threading
+from collections.abc import Iterator
 
 import pytest
 
-from mrdamper.robust import executors
-from mrdamper.robust.allocator import keep_freed_memory
+from mrdamper.robust import allocator, executors
+from mrdamper.robust.allocator import SETTINGS, keep_freed_memory
 
-# Eight 20 MB arrays written and freed, twice: 160 MB free at the top of the heap after each
-# round, more than glibc's adaptive trim threshold (64 MB at most), so by default the second
-# round faults every page in again. The page faults of the second round are printed. numpy's
-# request for huge pages is turned off, so that a fault is one 4 KiB page on every kernel.
+# Eight 20 MB arrays written and freed, twice, in the main thread or in another (where a Dask task
+# runs): 160 MB free after each round, more than glibc keeps by default (the main heap's adaptive
+# trim threshold is 64 MB at most; a thread's arena unmaps each 64 MiB heap that falls empty), so
+# by default the second round faults every page in again. The page faults of the second round are
+# printed. numpy's request for huge pages is turned off, so that a fault is one 4 KiB page on
+# every kernel.
 ROUNDS = """
-import json, resource, sys
+import json, resource, sys, threading
 import numpy as np
 try:
     from numpy._core.multiarray import _set_madvise_hugepage
@@ -30,48 +36,97 @@ if sys.argv[1] == "keep":
 def round_():
     arrays = [np.ones(20 * 2**20 // 8) for _ in range(8)]
     del arrays
-round_()
-before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
-round_()
-print(json.dumps(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before))
+def rounds():
+    round_()
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    round_()
+    print(json.dumps(resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before))
+if sys.argv[2] == "thread":
+    thread = threading.Thread(target=rounds)
+    thread.start()
+    thread.join()
+else:
+    rounds()
 """
 PAGES = 8 * 20 * 2**20 // 4096
 
 glibc = pytest.mark.skipif(not sys.platform.startswith("linux") or platform.libc_ver()[0] != "glibc",
-                           reason="the setting is glibc's")
+                           reason="the settings are glibc's")
 
 
-def _second_round_faults(mode: str) -> int:
-    done = subprocess.run([sys.executable, "-c", ROUNDS, mode], capture_output=True, text=True, timeout=120,
-                          check=True)
+def _second_round_faults(mode: str, where: str) -> int:
+    """The subprocess starts with glibc's own defaults, whatever this environment tunes."""
+    env = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_") and k != "GLIBC_TUNABLES"}
+    done = subprocess.run([sys.executable, "-c", ROUNDS, mode, where], capture_output=True, text=True, timeout=120,
+                          check=True, env=env)
     return int(json.loads(done.stdout))
 
 
 @glibc
-def test_freed_memory_is_reused_not_faulted_in_again() -> None:
-    default, kept = _second_round_faults("default"), _second_round_faults("keep")
+@pytest.mark.parametrize("where", ["main", "thread"])
+def test_freed_memory_is_reused_not_faulted_in_again(where: str) -> None:
+    default, kept = _second_round_faults("default", where), _second_round_faults("keep", where)
     assert kept < PAGES // 20  # the same pages, still mapped
     assert 10 * kept < default  # by default they came back from the system (fewer faults with huge pages)
 
 
-@glibc
-def test_setting_is_made_once_and_reports_success() -> None:
-    assert keep_freed_memory() is True
-    assert keep_freed_memory() is True
+class _Libc:
+    """A stand-in for the C library whose ``mallopt`` (a plain function, which takes ctypes'
+    ``argtypes`` and ``restype``) records its calls and answers ``answer``."""
+
+    def __init__(self, answer: int) -> None:
+        self.calls: list[tuple[int, int]] = []
+        self.answer = answer
+
+        def mallopt(number: int, value: int) -> int:
+            self.calls.append((number, value))
+            return self.answer
+
+        self.mallopt = mallopt
 
 
-def test_off_glibc_nothing_is_set(monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.fixture
+def fake_libc(monkeypatch: pytest.MonkeyPatch) -> Iterator[_Libc]:
+    """glibc on Linux whose mallopt answers 1; the cached answer cleared before and after."""
+    libc = _Libc(1)
+    monkeypatch.setattr(allocator.sys, "platform", "linux")
+    monkeypatch.setattr(platform, "libc_ver", lambda: ("glibc", "2.36"))
+    monkeypatch.setattr(ctypes, "CDLL", lambda name: libc)
     keep_freed_memory.cache_clear()
-    monkeypatch.setattr(platform, "libc_ver", lambda: ("", ""))
-    try:
-        assert keep_freed_memory() is False
-    finally:
-        keep_freed_memory.cache_clear()
+    yield libc
+    keep_freed_memory.cache_clear()
 
 
-def test_every_task_runs_with_the_setting(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_every_setting_is_made_once(fake_libc: _Libc) -> None:
+    assert keep_freed_memory() is True
+    assert keep_freed_memory() is True
+    assert fake_libc.calls == list(SETTINGS.values())
+
+
+def test_a_refused_setting_does_not_stop_the_others(fake_libc: _Libc) -> None:
+    fake_libc.answer = 0
+    assert keep_freed_memory() is False
+    assert fake_libc.calls == list(SETTINGS.values())
+
+
+@pytest.mark.parametrize("system", [("linux", ("", "")), ("linux", ("musl", "1.2")), ("darwin", ("", ""))])
+def test_off_glibc_nothing_is_set(fake_libc: _Libc, monkeypatch: pytest.MonkeyPatch,
+                                  system: tuple[str, tuple[str, str]]) -> None:
+    monkeypatch.setattr(allocator.sys, "platform", system[0])
+    monkeypatch.setattr(platform, "libc_ver", lambda: system[1])
+    assert keep_freed_memory() is False
+    assert fake_libc.calls == []
+
+
+def test_every_task_and_a_serial_run_make_the_settings(monkeypatch: pytest.MonkeyPatch) -> None:
     calls: list[str] = []
     monkeypatch.setattr(executors, "keep_freed_memory", lambda: calls.append("set") or True)
     monkeypatch.setattr(executors, "evaluate_batch", lambda task: task)
-    assert executors.evaluate_on_worker("task") == "task"  # type: ignore[arg-type]
-    assert calls == ["set"]
+    seen = {}
+    # in a thread of its own, as a Dask task runs: the task sets numba's thread count in it
+    thread = threading.Thread(target=lambda: seen.setdefault("task", executors.evaluate_on_worker("task")))
+    thread.start()
+    thread.join()
+    assert seen["task"] == "task" and calls == ["set"]
+    assert executors.run_batches(["a", "b"], scheduler=executors.SERIAL) == ["a", "b"]  # type: ignore[list-item]
+    assert calls == ["set", "set"]
