@@ -12,21 +12,30 @@ settings (:data:`SETTINGS`). Measured on 2026-12-25 in one process, batches of 8
 sample), page faults and system time a sample:
 
 - glibc's adaptive defaults (the local cluster's workers), the main thread: about 3,300 and
-  6-9 ms; with the settings about 100 and 0-0.5 ms;
+  6-9 ms; with the thresholds about 100 and 0-0.5 ms;
 - Dask's ``MALLOC_TRIM_THRESHOLD_=65536`` (what ``dask worker`` starts with), in a thread as a
   task runs: about 27,000 and 70-80 ms; with the thresholds alone 3,000-4,500 and 9-21 ms, with
   the top pad as well 100-1,300 and 0-3.5 ms.
 
-The peak resident size grows by about 8 % (556-558 against 513-518 MB). Results are unchanged:
-only where the memory comes from changes. The settings are made at run time, so they hold on a
-worker started by ``dask worker`` as well as on the local cluster's (see
-:mod:`mrdamper.robust.executors`).
+The price is memory held, not handed back, for the rest of the process's life: each thread
+arena keeps its largest size (a task thread: one batch's peak), and the main heap keeps up to
+:data:`TRIM_THRESHOLD_BYTES` free at its top. A study's worker evaluating batches on one thread
+peaked at 556-558 MB of resident memory against 513-518 MB without the settings; a worker with
+more task threads holds one batch's peak per thread, which Dask's memory manager counts as
+unmanaged memory, and other clients' tasks on a shared worker run under the same settings. Set
+:data:`OPT_OUT` to ``0`` in a worker's environment to leave glibc as it is. Results are unchanged:
+only where the memory comes from changes.
+
+The settings are made at run time, so they hold on a worker started by ``dask worker`` as well as
+on the local cluster's (see :mod:`mrdamper.robust.executors`). Under a preloaded allocator
+(jemalloc, tcmalloc), glibc's ``mallopt`` still answers yes and changes nothing.
 """
 
 from __future__ import annotations
 
 import ctypes
 import functools
+import os
 import platform
 import sys
 
@@ -35,17 +44,24 @@ import sys
 MMAP_THRESHOLD_BYTES = 32 * 2**20
 #: Free memory at the top of the main heap kept for reuse before any is handed back (bytes).
 TRIM_THRESHOLD_BYTES = 2**30
-#: Memory kept beyond what is in use when a heap shrinks (bytes): one thread heap's worth.
+#: Memory kept beyond what is in use when a heap shrinks, so that a thread arena keeps its
+#: heaps (bytes: one thread heap's worth). glibc also adds it to every growth of the main heap
+#: and maps each new thread heap whole: address space and commit charge, not resident memory.
 TOP_PAD_BYTES = 64 * 2**20
 #: mallopt's parameter numbers (<malloc.h>) and the values set.
 SETTINGS = {"M_TRIM_THRESHOLD": (-1, TRIM_THRESHOLD_BYTES), "M_TOP_PAD": (-2, TOP_PAD_BYTES),
             "M_MMAP_THRESHOLD": (-3, MMAP_THRESHOLD_BYTES)}
+#: The environment variable that, set to ``0``, leaves glibc's allocator as it is.
+OPT_OUT = "MRDAMPER_KEEP_FREED_MEMORY"
 
 
 @functools.cache
 def keep_freed_memory() -> bool:
     """Make :data:`SETTINGS` in this process (once, each on its own): whether glibc took every
-    one. False, with nothing changed, where the C library is not glibc."""
+    one. False, with nothing changed, where the C library is not glibc or :data:`OPT_OUT` is
+    ``0``."""
+    if os.environ.get(OPT_OUT, "").strip() == "0":
+        return False
     if not sys.platform.startswith("linux") or platform.libc_ver()[0] != "glibc":
         return False
     mallopt = getattr(ctypes.CDLL(None), "mallopt", None)
@@ -56,4 +72,5 @@ def keep_freed_memory() -> bool:
     return all(taken)
 
 
-__all__ = ["MMAP_THRESHOLD_BYTES", "SETTINGS", "TOP_PAD_BYTES", "TRIM_THRESHOLD_BYTES", "keep_freed_memory"]
+__all__ = ["MMAP_THRESHOLD_BYTES", "OPT_OUT", "SETTINGS", "TOP_PAD_BYTES", "TRIM_THRESHOLD_BYTES",
+           "keep_freed_memory"]

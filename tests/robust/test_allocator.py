@@ -9,19 +9,21 @@ import platform
 import subprocess
 import sys
 import threading
+import types
 from collections.abc import Iterator
 
 import pytest
 
 from mrdamper.robust import allocator, executors
-from mrdamper.robust.allocator import SETTINGS, keep_freed_memory
+from mrdamper.robust.allocator import keep_freed_memory
 
 # Eight 20 MB arrays written and freed, twice, in the main thread or in another (where a Dask task
 # runs): 160 MB free after each round, more than glibc keeps by default (the main heap's adaptive
 # trim threshold is 64 MB at most; a thread's arena unmaps each 64 MiB heap that falls empty), so
 # by default the second round faults every page in again. The page faults of the second round are
-# printed. numpy's request for huge pages is turned off, so that a fault is one 4 KiB page on
-# every kernel.
+# printed. numpy's request for huge pages is turned off, so that a fault is one 4 KiB page unless
+# the kernel uses huge pages for everything (transparent huge pages "always": fewer faults both
+# ways, which the relative bound allows).
 ROUNDS = """
 import json, resource, sys, threading
 import numpy as np
@@ -55,8 +57,9 @@ glibc = pytest.mark.skipif(not sys.platform.startswith("linux") or platform.libc
 
 
 def _second_round_faults(mode: str, where: str) -> int:
-    """The subprocess starts with glibc's own defaults, whatever this environment tunes."""
-    env = {k: v for k, v in os.environ.items() if not k.startswith("MALLOC_") and k != "GLIBC_TUNABLES"}
+    """The subprocess starts with glibc's own defaults and no opt-out, whatever this environment says."""
+    env = {k: v for k, v in os.environ.items()
+           if not k.startswith("MALLOC_") and k not in ("GLIBC_TUNABLES", allocator.OPT_OUT)}
     done = subprocess.run([sys.executable, "-c", ROUNDS, mode, where], capture_output=True, text=True, timeout=120,
                           check=True, env=env)
     return int(json.loads(done.stdout))
@@ -85,37 +88,56 @@ class _Libc:
         self.mallopt = mallopt
 
 
+def _system(monkeypatch: pytest.MonkeyPatch, name: str, libc: tuple[str, str]) -> None:
+    """The allocator module's own view of the system (its ``sys`` and ``platform`` names), the
+    process's own modules untouched."""
+    monkeypatch.setattr(allocator, "sys", types.SimpleNamespace(platform=name))
+    monkeypatch.setattr(allocator, "platform", types.SimpleNamespace(libc_ver=lambda: libc))
+
+
 @pytest.fixture
 def fake_libc(monkeypatch: pytest.MonkeyPatch) -> Iterator[_Libc]:
-    """glibc on Linux whose mallopt answers 1; the cached answer cleared before and after."""
+    """glibc on Linux whose mallopt answers 1 (seen by the allocator module alone); the cached
+    answer cleared before and after, and no opt-out in the environment."""
     libc = _Libc(1)
-    monkeypatch.setattr(allocator.sys, "platform", "linux")
-    monkeypatch.setattr(platform, "libc_ver", lambda: ("glibc", "2.36"))
-    monkeypatch.setattr(ctypes, "CDLL", lambda name: libc)
+    _system(monkeypatch, "linux", ("glibc", "2.36"))
+    monkeypatch.setattr(allocator, "ctypes", types.SimpleNamespace(CDLL=lambda name: libc, c_int=ctypes.c_int))
+    monkeypatch.delenv(allocator.OPT_OUT, raising=False)
     keep_freed_memory.cache_clear()
     yield libc
     keep_freed_memory.cache_clear()
 
 
+MIB = 2**20
+EXPECTED = [(-1, 1024 * MIB), (-2, 64 * MIB), (-3, 32 * MIB)]  # M_TRIM_THRESHOLD, M_TOP_PAD, M_MMAP_THRESHOLD
+
+
 def test_every_setting_is_made_once(fake_libc: _Libc) -> None:
     assert keep_freed_memory() is True
     assert keep_freed_memory() is True
-    assert fake_libc.calls == list(SETTINGS.values())
+    assert fake_libc.calls == EXPECTED
 
 
 def test_a_refused_setting_does_not_stop_the_others(fake_libc: _Libc) -> None:
     fake_libc.answer = 0
     assert keep_freed_memory() is False
-    assert fake_libc.calls == list(SETTINGS.values())
+    assert fake_libc.calls == EXPECTED
 
 
 @pytest.mark.parametrize("system", [("linux", ("", "")), ("linux", ("musl", "1.2")), ("darwin", ("", ""))])
 def test_off_glibc_nothing_is_set(fake_libc: _Libc, monkeypatch: pytest.MonkeyPatch,
                                   system: tuple[str, tuple[str, str]]) -> None:
-    monkeypatch.setattr(allocator.sys, "platform", system[0])
-    monkeypatch.setattr(platform, "libc_ver", lambda: system[1])
+    _system(monkeypatch, *system)
     assert keep_freed_memory() is False
     assert fake_libc.calls == []
+
+
+@pytest.mark.parametrize(("value", "set_"), [("0", False), (" 0 ", False), ("1", True), ("", True)])
+def test_the_environment_can_opt_out(fake_libc: _Libc, monkeypatch: pytest.MonkeyPatch, value: str,
+                                     set_: bool) -> None:
+    monkeypatch.setenv(allocator.OPT_OUT, value)
+    assert keep_freed_memory() is set_
+    assert fake_libc.calls == (EXPECTED if set_ else [])
 
 
 def test_every_task_and_a_serial_run_make_the_settings(monkeypatch: pytest.MonkeyPatch) -> None:
