@@ -47,10 +47,9 @@ from mrdamper.robust.batch import (  # noqa: E402
     nominal,
     nominal_overrides,
     prepared,
-    warm,
 )
 from mrdamper.robust.document import Study, load_study, study_path  # noqa: E402
-from mrdamper.robust.executors import local_cluster, run_batches  # noqa: E402
+from mrdamper.robust.executors import local_cluster, prepare_worker, run_batches  # noqa: E402
 from mrdamper.robust.study import batches, draw_inputs, run_study  # noqa: E402
 from mrdamper.sysml.elements import ConstraintUsage  # noqa: E402
 from mrdamper.sysml.evaluator import Evaluator  # noqa: E402
@@ -201,7 +200,7 @@ def throughput(workers: int, count: int, repeat: int = 1) -> float:
     tasks = batches(None, None, study, inputs)
     started = time.perf_counter()
     with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
-        client.run(warm, None, None, study.paths, study.held)
+        client.run(prepare_worker, None, None, study.paths, study.held)
         ready = time.perf_counter()
         pids = list(client.run(os.getpid).values())
         runs = []

@@ -184,7 +184,7 @@ def handler_during(sent: int, handler: Handler) -> Iterator[None]:
 
 
 @contextmanager
-def _signals_deferred() -> Iterator[None]:
+def signals_deferred() -> Iterator[None]:
     """A SIGINT or SIGTERM that arrives inside the block is raised again after it, also when the
     block raises (SIGTERM, the stronger, if both came), so that the block is not cut short.
     Python runs its signal handlers in the main thread, whichever thread the signal reached, so
@@ -238,7 +238,7 @@ def atomic_folder(target: str | Path, kind: ReportFolder | None = None) -> Itera
         yield staging
         for folder, _dirs, _files in os.walk(staging):
             os.chmod(folder, FOLDER_MODE)
-        with _signals_deferred():
+        with signals_deferred():
             _swap(staging, target)
     finally:
         if staging.exists():

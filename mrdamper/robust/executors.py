@@ -51,7 +51,7 @@ import uuid
 from collections.abc import Callable, Iterator, Sequence
 from typing import Any
 
-from mrdamper.atomic import handler_during
+from mrdamper.atomic import handler_during, signals_deferred
 from mrdamper.errors import MrdamperError
 from mrdamper.robust.allocator import keep_freed_memory
 from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, warm
@@ -154,24 +154,46 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     # the settings reach the workers through each nanny's own configuration (a deep copy: the
     # nanny keeps a shallow one, which dask.config.set's exit would turn back, and a worker it
     # restarts would have the profiler again); the caller has its own settings back at once
-    with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}), _workers_ignore_ctrl_c():
-        own = {"distributed": copy.deepcopy(dask.config.get("distributed"))}
-        cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
-                                           dashboard_address=":0", silence_logs=logging.ERROR, env=SINGLE_THREADED,
-                                           config=own)
+    cluster = None
+    try:
+        with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}), _start_up_shielded():
+            own = {"distributed": copy.deepcopy(dask.config.get("distributed"))}
+            cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                                               dashboard_address=":0", silence_logs=logging.CRITICAL,
+                                               env=SINGLE_THREADED, config=own)
+    except BaseException:  # a Ctrl-C deferred until the workers were up, or a failed start
+        if cluster is not None:
+            cluster.close()
+        raise
     with cluster:
         yield cluster
 
 
 @contextlib.contextmanager
-def _workers_ignore_ctrl_c() -> Iterator[None]:
-    """SIGINT ignored while the local cluster starts its worker processes, which inherit that (an
-    ignored signal stays ignored in a child): a Ctrl-C reaches the whole process group, and only
-    the command itself should handle it, closing the cluster, rather than every worker printing
-    its traceback. The command's own handler is put back once the workers are up. A worker the
-    nanny starts later (after one died) takes the default again."""
-    with handler_during(signal.SIGINT, signal.SIG_IGN):
-        yield
+def _start_up_shielded() -> Iterator[None]:
+    """While the local cluster starts its worker processes: a SIGINT or SIGTERM this process gets
+    is deferred, and raised again once the workers are up (:func:`~mrdamper.atomic.
+    signals_deferred`; the caller then closes the cluster), and SIGINT is blocked in the threads
+    started meanwhile, so the worker processes they spawn keep it blocked for their lives. A
+    Ctrl-C reaches the whole process group, and only the command itself should handle it, closing
+    the cluster, rather than every worker printing its traceback; nor may it be lost while the
+    workers start, which takes seconds on a loaded machine. The multiprocessing resource tracker
+    is started first, because starting it unblocks the signals in the thread that starts it.
+    Without ``pthread_sigmask`` (Windows) SIGINT is ignored during the start instead, as an
+    ignored signal stays ignored in a child."""
+    if not hasattr(signal, "pthread_sigmask"):
+        with handler_during(signal.SIGINT, signal.SIG_IGN):
+            yield
+        return
+    from multiprocessing import resource_tracker  # noqa: PLC0415 - only with a local cluster
+
+    resource_tracker.ensure_running()
+    with signals_deferred():
+        previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        try:
+            yield
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, previous)  # a pending SIGINT is deferred here
 
 
 def evaluate_on_worker(task: BatchTask) -> BatchResult:
@@ -187,6 +209,15 @@ def evaluate_on_worker(task: BatchTask) -> BatchResult:
     return evaluate_batch(task)
 
 
+def prepare_worker(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...] = ()
+                   ) -> int:
+    """:func:`~mrdamper.robust.batch.warm` with freed memory kept for reuse first, so that the
+    worker's nominal evaluation already runs under the settings its tasks make (the function
+    ``Client.run`` calls on every worker); returns the number of requirements."""
+    keep_freed_memory()
+    return warm(root, variant, paths, held)
+
+
 def _distributed() -> Any:  # noqa: ANN401 - the module
     try:
         import distributed  # noqa: PLC0415 - optional extra, heavy import
@@ -199,7 +230,7 @@ def _distributed() -> Any:  # noqa: ANN401 - the module
 def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> list[BatchResult]:  # noqa: ANN401
     distributed = _distributed()
     first = tasks[0]
-    seen = client.run(warm, first.root, first.variant, first.paths, first.held)
+    seen = client.run(prepare_worker, first.root, first.variant, first.paths, first.held)
     if len(set(seen.values())) > 1:
         raise ClusterError(f"the workers see different projects (requirement counts {sorted(set(seen.values()))})")
     run = uuid.uuid4().hex[:12]
@@ -222,4 +253,5 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
 
 
 __all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "PROFILER_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED",
-           "WORKER_TIMEOUT_S", "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "run_batches"]
+           "WORKER_TIMEOUT_S", "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "prepare_worker",
+           "run_batches"]

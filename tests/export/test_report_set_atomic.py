@@ -324,7 +324,7 @@ def test_a_signal_pending_as_a_window_opens_leaves_the_previous_handler(monkeypa
     from mrdamper.robust import executors  # noqa: PLC0415
 
     sent = signal.SIGTERM if window == "cli" else signal.SIGINT
-    opening = cli._sigterm_raises if window == "cli" else executors._workers_ignore_ctrl_c
+    opening = cli._sigterm_raises if window == "cli" else executors._start_up_shielded
     real, calls = signal.signal, []
 
     def pending_first(signum, handler):  # noqa: ANN001, ANN202 - CPython runs a pending handler first

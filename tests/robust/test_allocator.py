@@ -152,3 +152,11 @@ def test_every_task_and_a_serial_run_make_the_settings(monkeypatch: pytest.Monke
     assert seen["task"] == "task" and calls == ["set"]
     assert executors.run_batches(["a", "b"], scheduler=executors.SERIAL) == ["a", "b"]  # type: ignore[list-item]
     assert calls == ["set", "set"]
+
+
+def test_a_worker_makes_the_settings_before_its_nominal_evaluation(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls: list[str] = []
+    monkeypatch.setattr(executors, "keep_freed_memory", lambda: calls.append("set") or True)
+    monkeypatch.setattr(executors, "warm", lambda *args: calls.append("warm") or 43)
+    assert executors.prepare_worker(None, None, ("a.b",), ()) == 43
+    assert calls == ["set", "warm"]

@@ -101,8 +101,11 @@ def test_a_worker_killed_mid_study_is_replaced_and_every_sample_counted_once(lin
 
 
 @pytest.mark.slow
-def test_ctrl_c_stops_a_local_cluster_study_with_one_line_and_no_worker_left(linear_project: Path,
-                                                                            tmp_path: Path) -> None:
+@pytest.mark.parametrize("after_s", [0.0, 3.0], ids=["while-the-workers-start", "mid-study"])
+def test_ctrl_c_stops_a_local_cluster_study_with_one_line_and_no_worker_left(linear_project: Path, tmp_path: Path,
+                                                                            after_s: float) -> None:
+    """A Ctrl-C as soon as the worker processes exist (they take a second or more to import and
+    join: the command defers it until they are up), or once they run their batches."""
     psutil = pytest.importorskip("psutil")
     out = tmp_path / "out"
     command = [str(Path(sys.executable).parent / "mrdamper"), "robust", "--project", str(linear_project),
@@ -113,7 +116,7 @@ def test_ctrl_c_stops_a_local_cluster_study_with_one_line_and_no_worker_left(lin
         deadline = time.monotonic() + STARTUP_S
         while len(parent.children(recursive=True)) < 3 and time.monotonic() < deadline:  # 2 workers + a tracker
             time.sleep(0.2)
-        time.sleep(3.0)  # the workers have started their batches
+        time.sleep(after_s)
         workers = parent.children(recursive=True)
         os.killpg(study.pid, signal.SIGINT)  # what a terminal's Ctrl-C does
         _, err = study.communicate(timeout=60)

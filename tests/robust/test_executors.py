@@ -5,7 +5,10 @@ glibc's own malloc trimming (not Dask's)."""
 from __future__ import annotations
 
 import os
+import signal
+import subprocess
 import threading
+import time
 from pathlib import Path
 
 import numba
@@ -71,6 +74,7 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
 
         names = (*SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_")
         return {"numba": numba.get_num_threads(), "profiler": dask.config.get(PROFILER_SETTING),
+                "sigint blocked": signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, []),
                 **{k: os.environ.get(k) for k in names}}
 
     caller = dask.config.get(PROFILER_SETTING), dask.config.get(DROPPED_DASK_SETTING)
@@ -81,10 +85,35 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
         again = client.run(environment)
     assert len(seen) == 2 and len(again) == 2
     for found in (*seen.values(), *again.values()):
-        assert found == {"numba": 1, "profiler": False, **SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_": None}
+        assert found == {"numba": 1, "profiler": False, "sigint blocked": True, **SINGLE_THREADED,
+                         "MALLOC_TRIM_THRESHOLD_": None}
     assert during == caller  # the caller keeps its own settings while the study runs
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
+
+
+@pytest.mark.skipif(not Path("/proc/self/status").exists(), reason="reads a process's signal mask from /proc")
+def test_a_ctrl_c_while_the_workers_start_is_held_until_they_are_up() -> None:
+    """What the local cluster's start-up runs under: the signal is raised after the block, not
+    in it and not lost, a process started in it has SIGINT blocked, and this thread's mask and
+    handler are back afterwards."""
+    handler, mask = signal.getsignal(signal.SIGINT), signal.pthread_sigmask(signal.SIG_BLOCK, [])
+    reached = []
+    done = threading.Event()
+    older = threading.Thread(target=done.wait)  # started before, as numba's pool: the signal may reach it
+    older.start()
+    try:
+        with pytest.raises(KeyboardInterrupt), executors._start_up_shielded():
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)  # Python runs the handler in this thread soon after
+            child = subprocess.run(["grep", "SigBlk", "/proc/self/status"], capture_output=True, text=True,
+                                   check=True)
+            reached.append(int(child.stdout.split()[1], 16))
+    finally:
+        done.set()
+        older.join()
+    assert reached and reached[0] & (1 << (signal.SIGINT - 1))
+    assert signal.getsignal(signal.SIGINT) is handler and signal.pthread_sigmask(signal.SIG_BLOCK, []) == mask
 
 
 def test_a_scheduler_without_workers_is_an_error_not_a_wait(linear_project: Path, tmp_path: Path,
