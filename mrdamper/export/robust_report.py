@@ -200,6 +200,11 @@ def _inputs_table(data: dict[str, Any]) -> list[str]:
 
 def _details(r: dict[str, Any]) -> str:
     parts = [f'<h3 id="{escape(r["id"])}">{escape(r["id"])}</h3><p>{escape(r["text"])}</p>']
+    infinite = [f"{n} at {sign}inf" for sign, n in (("-", r["infinite_values"]["negative"]),
+                                                    ("+", r["infinite_values"]["positive"])) if n]
+    if infinite:
+        parts.append(f"<p>Samples whose value is infinite (not reached within the run): {', '.join(infinite)}. "
+                     "The quantiles count them; the histogram shows the finite values only.</p>")
     if r["histogram"] is not None:
         parts.append(f'<figure><img src="{escape(histogram_path(r["id"]))}" alt="histogram of {escape(r["id"])}">'
                      "</figure>")

@@ -18,6 +18,7 @@ code, the value and the margin of every requirement.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,6 +28,7 @@ import numpy as np
 
 from mrdamper.errors import ModelError
 from mrdamper.robust.adapt import study_model
+from mrdamper.sysml import criteria
 from mrdamper.sysml.evaluator import Evaluation, Evaluator
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.verify.project import Project, load_project
@@ -177,13 +179,35 @@ def warm(root: str | None, variant: str | None, paths: tuple[str, ...], held: tu
     return len(prepared(root, variant, paths, held).nominal.requirement_ids)
 
 
-def verdict_row(verdicts: list[Verdict]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def verdict_row(verdicts: list[Verdict], infinite: dict[str, tuple[float, float]] | None = None
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """One sample's verdicts (in requirement id order) as a row of each per-sample array: status
-    codes, values and margins in the criteria's units (NaN where a verdict has none)."""
+    codes, values and margins in the criteria's units (NaN where a verdict has none); ``infinite``
+    gives the value and margin, +/-inf, of a verdict judged on an infinite value (which a verdict
+    itself carries only in its message: :func:`infinite_values`)."""
+    infinite = infinite or {}
     statuses = np.array([_CODE[v.status] for v in verdicts], dtype=np.int8)
-    values = np.array([np.nan if v.value is None else v.value for v in verdicts])
-    margins = np.array([np.nan if v.margin is None else v.margin for v in verdicts])
+    values = np.array([v.value if v.value is not None else infinite.get(v.id, (np.nan,))[0] for v in verdicts])
+    margins = np.array([v.margin if v.margin is not None else infinite.get(v.id, (0.0, np.nan))[1]
+                        for v in verdicts])
     return statuses, values, margins
+
+
+def infinite_values(model: SystemModel, evaluation: Evaluation, verdicts: list[Verdict]
+                    ) -> dict[str, tuple[float, float]]:
+    """The requirements judged (PASS or FAIL) on a value of +/-inf (a response that never
+    settles), each with that value and its margin, +/-inf, in the criterion's unit."""
+    found = {}
+    for verdict in verdicts:
+        if verdict.value is not None or verdict.status not in (Status.PASS, Status.FAIL):
+            continue
+        requirement = model.element(verdict.id)
+        criterion = getattr(requirement, "criterion", None)
+        record = None if criterion is None else evaluation.value(criterion.value)
+        if record is not None and isinstance(record.value, float) and math.isinf(record.value):
+            value = math.copysign(math.inf, record.value)  # any unit's conversion keeps the sign
+            found[verdict.id] = (value, criteria.margin(criterion, value)[0])
+    return found
 
 
 def evaluate_batch(task: BatchTask) -> BatchResult:
@@ -203,7 +227,8 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
             if result.batch_fallback and node not in fallbacks:
                 fallbacks[node] = (task.start + row, result.batch_fallback)
         verdicts = judge(ready.model, evaluation, chains=False)
-        statuses[row], values[row], margins[row] = verdict_row(verdicts)
+        statuses[row], values[row], margins[row] = verdict_row(verdicts, infinite_values(ready.model, evaluation,
+                                                                                          verdicts))
         for verdict in verdicts:
             if verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and verdict.id not in messages:
                 messages[verdict.id] = (task.start + row, verdict.message)
@@ -211,4 +236,5 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache",
-           "evaluate_batch", "loaded", "nominal", "nominal_overrides", "prepared", "verdict_row", "warm"]
+           "evaluate_batch", "infinite_values", "loaded", "nominal", "nominal_overrides", "prepared", "verdict_row",
+           "warm"]

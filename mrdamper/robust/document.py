@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import Annotated, Literal
 
 import numpy as np
-from pydantic import Field
+from pydantic import Field, PlainValidator
 
 from mrdamper.errors import (
     LoadError,
@@ -54,10 +54,22 @@ from mrdamper.verify.yamlio import LineIndex
 STUDY_FOLDER = "robustness"
 DEFAULT_STUDY = "default.yaml"
 
-Raw = str | float | int
+
+
+def _raw(value: object) -> str | float:
+    """A number or a quantity as YAML writes it: a string, or an int or float (not a bool)."""
+    if isinstance(value, str) or (isinstance(value, (int, float)) and not isinstance(value, bool)):
+        return value  # type: ignore[return-value]
+    raise ValueError(f"must be a number or a quantity such as '7.5 um', got {value!r}")
+
+
+#: One number of an input as written: checked here, converted by :func:`load_study` (one error a key).
+Raw = Annotated[str | float, PlainValidator(_raw)]
 ABSOLUTE = ("mean", "sigma", "tolerance", "low", "high", "half_width")
 RELATIVE = ("relative_sigma", "relative_tolerance", "relative_half_width")
 SPREADS = ("sigma", "tolerance", "relative_sigma", "relative_tolerance")
+#: Keys whose numbers are differences of the value, not values: no offset unit (degC) for them.
+DIFFERENCES = ("sigma", "tolerance", "half_width")
 #: The keys each distribution takes besides ``distribution`` and ``source`` (``mean`` is optional).
 KEYS = {
     "normal": ("mean", *SPREADS),
@@ -90,7 +102,7 @@ class InputSpec(Strict):
     high: Raw | None = None
     half_width: Raw | None = None
     relative_half_width: Raw | None = None
-    within: float | None = Field(default=None, gt=0)
+    within: Annotated[float, Field(strict=True)] | None = Field(default=None, gt=0, allow_inf_nan=False)
     temperature_rise: list[Raw] | None = Field(default=None, min_length=2, max_length=2)
     coefficient: Raw | None = None
 
@@ -112,7 +124,7 @@ class CorrelationSpec(Strict):
     """One ``correlations:`` entry as written: two input paths, the correlation rho in [-1, 1]
     of their Gaussian copula (dimensionless) and its source."""
     inputs: list[str] = Field(min_length=2, max_length=2)
-    rho: Number = Field(ge=-1.0, le=1.0)
+    rho: Number = Field(ge=-1.0, le=1.0, allow_inf_nan=False)
     source: str = Field(min_length=1)
 
 
@@ -160,10 +172,28 @@ class StudyInput:
         try:
             return _marginal(self, nominal)
         except ParameterError as err:
-            centred = err.element in ("mean", "sigma", "low", "high")  # numbers in the value's unit
-            unit = f" (in {self.unit})" if centred and self.unit.strip() not in ("", "1") else ""
-            raise LoadError(f"{self.path}: {err.element}: {err.message}{unit}", file=self.file,
-                            line=self._line_of(err.element)) from None
+            raise self._located(err) from None
+
+    def early_problem(self) -> LoadError | None:
+        """An impossibility of the numbers that does not depend on the centre (a band whose low is
+        not below its high; with ``mean`` given, any), found before the nominal evaluation."""
+        n = self.numbers
+        try:
+            if "mean" in n or (self.kind == "uniform" and "low" in n):
+                _marginal(self, math.nan)  # the nominal centre is not used
+            elif "low" in n and "high" in n:  # a truncated normal's band: low < high (a centre inside it)
+                low, high = float(n["low"]), float(n["high"])  # type: ignore[arg-type]
+                dist.TruncatedNormal(0.5 * (low + high), 1.0, low, high)
+        except ParameterError as err:
+            return self._located(err)
+        return None
+
+    def _located(self, err: ParameterError) -> LoadError:
+        """A distribution's ParameterError as a LoadError at the line of the key at fault."""
+        centred = err.element in ("mean", "sigma", "low", "high")  # numbers in the value's unit
+        unit = f" (in {self.unit})" if centred and self.unit.strip() not in ("", "1") else ""
+        return LoadError(f"{self.path}: {err.element}: {err.message}{unit}", file=self.file,
+                         line=self._line_of(err.element))
 
     def _line_of(self, element: str | None) -> int | None:
         """The line of the key a distribution's parameter ``element`` comes from."""
@@ -190,6 +220,19 @@ class Study:
     def paths(self) -> tuple[str, ...]:
         """The model value paths of the sampled inputs, in document order."""
         return tuple(i.path for i in self.inputs)
+
+    def marginals(self, nominal_inputs: dict[str, float]) -> list[dist.Distribution]:
+        """Every input's distribution, centred on its nominal value (in its unit) unless it states
+        its mean; every impossible one reported at once, each at its line."""
+        found: list[dist.Distribution] = []
+        problems: list[MrdamperError] = []
+        for spec in self.inputs:
+            try:
+                found.append(spec.marginal(nominal_inputs[spec.path]))
+            except LoadError as err:
+                problems.append(err)
+        raise_all(problems)
+        return found
 
     def with_plan(self, *, samples: int | None = None, seed: int | None = None, method: str | None = None) -> Study:
         """The study with the command line's sample count, seed or sampling method."""
@@ -222,6 +265,10 @@ def load_study(path: Path, model: SystemModel) -> Study:
             inputs.append(_input(name, spec, model, path, lines))
         except MrdamperError as err:
             problems.append(err)
+            continue
+        early = inputs[-1].early_problem()
+        if early is not None:
+            problems.append(early)
     known = [i.path for i in inputs]
     matrix = _correlation(doc, known, path, lines, problems) if len(inputs) == len(doc.inputs) else np.eye(0)
     _check_targets(doc, model, path, lines, problems)
@@ -230,7 +277,7 @@ def load_study(path: Path, model: SystemModel) -> Study:
     plan = Plan(doc.plan.method, doc.plan.samples, doc.plan.seed, doc.plan.batch)
     written = [{"inputs": list(c.inputs), "rho": c.rho, "source": c.source} for c in doc.correlations]
     return Study(doc.study, doc.doc, str(path), plan, inputs, matrix, written, dict(doc.targets),
-                 tuple(sorted(set(doc.hold))))
+                 tuple(sorted(doc.hold)))
 
 
 def _input(path: str, spec: InputSpec, model: SystemModel, file: Path, lines: LineIndex) -> StudyInput:
@@ -243,6 +290,9 @@ def _input(path: str, spec: InputSpec, model: SystemModel, file: Path, lines: Li
     prop = model.element(path)
     if not isinstance(prop, ValueProperty) or prop.is_text:
         raise LoadError(f"inputs: {path} is a text value; only numbers can be sampled", file=file, line=line)
+    if prop.domain == "count":
+        raise LoadError(f"inputs: {path} is a count (a whole number); a continuous distribution cannot sample it",
+                        file=file, line=line)
     given = {k for k in KEYS[spec.distribution] if getattr(spec, k) is not None}
     stray = sorted(k for k in InputSpec.model_fields if k not in (*KEYS[spec.distribution], "distribution", "source")
                    and getattr(spec, k) is not None)
@@ -284,20 +334,23 @@ def _number(key: str, raw: Raw | list[Raw], unit: str) -> float | tuple[float, f
             raise ParameterError(f"must be a finite, positive number of sigmas, got {raw!r}")
         return float(raw)  # type: ignore[arg-type]
     if key == "temperature_rise":
-        low, high = (_quantity(r, "K", key) for r in raw)  # type: ignore[union-attr]
+        low, high = (_quantity(r, "K", key, difference=True) for r in raw)  # type: ignore[union-attr]
         return low, high
     if key == "coefficient":
-        value = _quantity(raw, "1/K", key)  # type: ignore[arg-type]
+        value = _quantity(raw, "1/K", key, difference=True)  # type: ignore[arg-type]
     elif key in RELATIVE:
         value = _quantity(raw, "", key, bare=True)  # type: ignore[arg-type]
     else:
-        value = _quantity(raw, unit, key, bare=unit.strip() in ("", "1"))  # type: ignore[arg-type]
+        value = _quantity(raw, unit, key, bare=unit.strip() in ("", "1"),  # type: ignore[arg-type]
+                          difference=key in DIFFERENCES)
     if key in (*SPREADS, "half_width", "relative_half_width", "coefficient") and not value > 0.0:
         raise ParameterError(f"must be positive, got {raw!r}")
     return value
 
 
-def _quantity(raw: Raw, unit: str, key: str, *, bare: bool = False) -> float:
+def _quantity(raw: Raw, unit: str, key: str, *, bare: bool = False, difference: bool = False) -> float:
+    """``raw`` in ``unit``; a ``difference`` (a spread, a rise) refuses a unit with an offset
+    (degC, degF), which pint would convert as an absolute temperature."""
     if is_finite_number(raw):
         if not bare:
             raise UnitError(f"{raw!r} has no unit; write it with one, e.g. '{raw} {unit or '%'}'")
@@ -305,7 +358,11 @@ def _quantity(raw: Raw, unit: str, key: str, *, bare: bool = False) -> float:
     if isinstance(raw, bool) or not isinstance(raw, str):
         raise UnitError(f"{raw!r} is not a quantity")
     q = parse_quantity(raw)
-    value = convert(q.magnitude, f"{q.units:~}", unit)  # by the unit's name: '6 %' is 0.06, not 6
+    written = f"{q.units:~}"
+    if difference and convert(0.0, written, unit) != 0.0:
+        raise UnitError(f"{raw!r}: {written} is a temperature scale with an offset, and this is a difference; "
+                        "write it in K or delta_degC")
+    value = convert(q.magnitude, written, unit)  # by the unit's name: '6 %' is 0.06, not 6
     if not math.isfinite(value):
         raise ParameterError(f"must be finite, got {raw!r}")
     return value
@@ -315,6 +372,7 @@ def _correlation(doc: StudyDocument, paths: list[str], file: Path, lines: LineIn
                  problems: list[MrdamperError]) -> np.ndarray:
     matrix = np.eye(len(paths))
     index = {p: i for i, p in enumerate(paths)}
+    seen: set[frozenset[int]] = set()
     for n, corr in enumerate(doc.correlations):
         line = lines.line_of(("correlations", n))
         unknown = [p for p in corr.inputs if p not in index]
@@ -323,11 +381,12 @@ def _correlation(doc: StudyDocument, paths: list[str], file: Path, lines: LineIn
                                       file=file, line=line))
             continue
         i, j = (index[p] for p in corr.inputs)
-        if i == j or matrix[i, j] != 0.0:
+        if i == j or frozenset((i, j)) in seen:
             problems.append(LoadError("correlations: " + ("an input with itself" if i == j else
                                       f"{corr.inputs[0]} and {corr.inputs[1]} are correlated twice"),
                                       file=file, line=line))
             continue
+        seen.add(frozenset((i, j)))
         matrix[i, j] = matrix[j, i] = corr.rho
     try:
         correlation_factor(matrix)
@@ -357,7 +416,9 @@ def _check_held(doc: StudyDocument, model: SystemModel, sampled: list[str], file
     producers = {model.producer(p): p for p in sampled}
     for n, usage in enumerate(doc.hold):
         line = lines.line_of(("hold", n))
-        if usage not in usages:
+        if usage in doc.hold[:n]:
+            problems.append(LoadError(f"hold: {usage} is listed twice", file=file, line=line))
+        elif usage not in usages:
             hint = difflib.get_close_matches(usage, usages, n=1, cutoff=0.75)
             also = f" (did you mean {hint[0]!r}?)" if hint else ""
             problems.append(LoadError(f"hold: no constraint usage or analysis {usage!r}{also}", file=file, line=line))

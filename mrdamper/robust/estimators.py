@@ -73,13 +73,35 @@ def samples_to_show(target: float, z: float = Z95) -> int:
 
 
 def quantiles(values: np.ndarray, levels: Sequence[float] = QUANTILES) -> dict[str, float] | None:
-    """Quantiles ``p05``, ``p50``, ... of the finite values (None when there is none)."""
-    finite = np.asarray(values, float)
-    finite = finite[np.isfinite(finite)]
-    if finite.size == 0:
+    """Quantiles ``p05``, ``p50``, ... of the values that are numbers (NaN, a sample without a
+    value, left out; None when there is none), by ``numpy.quantile``'s linear interpolation
+    (Hyndman and Fan's type 7). A value of +/-inf (a response that never settles) takes its
+    place at its end of the order: a quantile that reaches it is +/-inf (numpy would give NaN)."""
+    data = np.asarray(values, float)
+    data = np.sort(data[~np.isnan(data)])
+    if data.size == 0:
         return None
-    found = np.quantile(finite, [in_range("level", q, 0.0, 1.0) for q in levels])
-    return {f"p{round(100 * q):02d}": float(v) for q, v in zip(levels, found, strict=True)}
+    q = np.array([in_range("level", q, 0.0, 1.0) for q in levels])
+    if np.all(np.isfinite(data)):
+        found = np.quantile(data, q)
+    else:
+        position = (data.size - 1) * q
+        below = np.floor(position).astype(int)
+        weight = position - below
+        a, b = data[below], data[np.minimum(below + 1, data.size - 1)]
+        found = np.where((weight == 0.0) | np.isinf(a), a, b)  # an infinite neighbour with weight wins
+        both = np.isfinite(a) & np.isfinite(b)
+        found[both] = _lerp(a[both], b[both], weight[both])
+    return {f"p{round(100 * level):02d}": float(v) for level, v in zip(levels, found, strict=True)}
+
+
+def _lerp(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
+    """``a + (b - a) t`` as ``numpy.quantile`` computes it (from ``b`` for t >= 0.5), so that the
+    quantiles of finite neighbours are numpy's to the bit."""
+    diff = b - a
+    out = a + diff * t
+    np.subtract(b, diff * (1.0 - t), out=out, where=t >= 0.5)
+    return np.where(a == b, a, out)
 
 
 def histogram(values: np.ndarray, bins: int = 30) -> dict[str, list[float]] | None:

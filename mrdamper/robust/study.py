@@ -64,7 +64,7 @@ class StudyResult:
 
 def draw_inputs(study: Study, nominal_inputs: dict[str, float]) -> tuple[list[Distribution], UnitDesign, np.ndarray]:
     """The marginals (centred on the nominal values), the plan's unit design and the input sample."""
-    marginals = [spec.marginal(nominal_inputs[spec.path]) for spec in study.inputs]
+    marginals = study.marginals(nominal_inputs)
     plan = study.plan
     design = sampling.unit_design(plan.method, plan.samples, len(marginals), plan.seed)
     points = sampling.correlate(design.points, study.correlation, keep_strata=design.method == "latin-hypercube")

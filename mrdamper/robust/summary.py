@@ -106,9 +106,9 @@ def _requirement(result: StudyResult, column: int, verdict: Verdict, requirement
     target = result.study.targets.get(verdict.id)
     values, margins = result.values[rows, column], result.margins[rows, column]
     message = result.messages.get(verdict.id)
-    own = None  # a parent's own criterion, apart from its children (finite values only)
+    own = None  # a parent's own criterion, apart from its children (the samples with a value)
     if requirement.criterion is not None and verdict.children:
-        met = int(sum(criteria.meets(requirement.criterion, float(v)) for v in values[np.isfinite(values)]))
+        met = int(sum(criteria.meets(requirement.criterion, float(v)) for v in values[~np.isnan(values)]))
         own = {"passes": met, "p_pass": met / n, "interval": list(estimators.wilson_interval(met, n))}
     return {
         "id": verdict.id, "name": verdict.name, "text": verdict.text, "level": verdict.level,
@@ -122,6 +122,7 @@ def _requirement(result: StudyResult, column: int, verdict: Verdict, requirement
         "target": target, "target_status": target_status(target, p_pass, lower),
         "samples_needed": None if target is None else estimators.samples_to_show(target),
         "value_quantiles": estimators.quantiles(values), "margin_quantiles": estimators.quantiles(margins),
+        "infinite_values": {"negative": int(np.sum(values == -np.inf)), "positive": int(np.sum(values == np.inf))},
         "histogram": estimators.histogram(values),
         "sensitivity": _sensitivity(result, column),
         "message": None if message is None else {"sample": message[0], "text": message[1]},

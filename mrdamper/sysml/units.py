@@ -30,7 +30,8 @@ def parse_unit(text: str) -> pint.Unit:
         unit = ureg.Unit(spec)
     except (pint.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError, TypeError,
             AttributeError, AssertionError) as err:
-        raise UnitError(f"unknown unit {text!r} ({err})") from None
+        why = f" ({err})" if str(err).strip() else ""
+        raise UnitError(f"unknown unit {text!r}{why}") from None
     return unit
 
 

@@ -79,6 +79,11 @@ class LineIndex:
         return best
 
 
+def _one_line(text: str) -> str:
+    """``text`` with its line breaks and runs of blanks as single spaces."""
+    return " ".join(text.split())
+
+
 def load_yaml(path: Path) -> tuple[Any, LineIndex]:
     """Parse a YAML file; :class:`LoadError` with file and line on any syntax problem."""
     try:
@@ -94,12 +99,12 @@ def load_yaml(path: Path) -> tuple[Any, LineIndex]:
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         line = mark.line + 1 if mark is not None else None
-        problem = (err.problem or err.context or "invalid YAML").strip()
+        problem = _one_line(err.problem or err.context or "invalid YAML")
         raise LoadError(f"malformed YAML: {problem}", file=path, line=line) from None
-    except yaml.YAMLError as err:
-        raise LoadError(f"malformed YAML: {err}", file=path) from None
+    except yaml.YAMLError as err:  # a ReaderError (a control character) says where on a second line
+        raise LoadError(f"malformed YAML: {_one_line(str(err))}", file=path) from None
     except (ValueError, TypeError, OverflowError, RecursionError) as err:
-        raise LoadError(f"malformed YAML: {err}", file=path) from None
+        raise LoadError(f"malformed YAML: {_one_line(str(err))}", file=path) from None
     finally:
         if loader is not None:
             loader.dispose()

@@ -45,6 +45,7 @@ def build():
             ValueProperty(name="k", unit="N/kg"),
             ValueProperty(name="delay", unit="s", default=0.0),
             ValueProperty(name="label", unit="", default="plain"),
+            ValueProperty(name="teeth", unit="", default=12.0, domain="count"),
         ]),
         ConstraintBlock(id="Line", function=_line, equation="F = 3 x + 5",
                         parameters=[Parameter(name="x", unit="mm"), Parameter(name="delay", unit="s"),

@@ -36,11 +36,17 @@ def _run(project: Path, out: Path, capsys: pytest.CaptureFixture) -> tuple[int, 
     ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    low: 11 mm\n    high: 12 mm\n"
      "    source: s\n", 7, "the truncation [11, 12] must contain the centre 10 (in mm)"),
     ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: .inf\n    source: s\n", 7,
-     "within: must be a finite, positive number of sigmas"),
+     "inputs.Part.x.within: Input should be a finite number"),
     ("  Part.x:\n    distribution: normal\n    mean: 0 mm\n    relative_sigma: 5 %\n    source: s\n", 7,
      "sigma: must be positive"),
     ("  Part.y:\n    distribution: coil-heating\n    coefficient: 0.004 1/K\n    temperature_rise: [60 K, 0 K]\n"
      "    source: s\n", 7, "temperature_rise: must be [low, high] with low <= high, got [60, 0]"),
+    ("  Part.teeth: {distribution: normal, sigma: 0.3, source: s}\n", 4, "Part.teeth is a count (a whole number)"),
+    ("  Part.y:\n    distribution: coil-heating\n    coefficient: 0.004 1/K\n    temperature_rise: [0 degC, 60 degC]\n"
+     "    source: s\n", 7, "°C is a temperature scale with an offset, and this is a difference"),
+    ("  Part.x:\n    distribution: normal\n    tolerance: [7.5 um]\n    source: s\n", 6,
+     "inputs.Part.x.tolerance: must be a number or a quantity such as '7.5 um', got ['7.5 um']"),
+    ("  Part.x:\n    distribution: normal\n    sigma: 7.5 um +\n    source: s\n", 6, "unknown unit 'um +'\n"),
 ])
 def test_a_bad_input_exits_2_naming_its_file_and_line(linear_project: Path, tmp_path: Path, write_study,
                                                       capsys: pytest.CaptureFixture, inputs: str, line: int,
@@ -50,11 +56,13 @@ def test_a_bad_input_exits_2_naming_its_file_and_line(linear_project: Path, tmp_
 
 def _assert_refused(project: Path, tmp_path: Path, write_study, capsys: pytest.CaptureFixture,  # noqa: ANN001
                     text: str, line: int, message: str) -> None:
-    """The study ``study: bad`` + ``text`` exits 2 with ``message`` at ``line`` and writes nothing."""
+    """The study ``study: bad`` + ``text`` exits 2 with ``message`` at ``line`` (a message ending in
+    a line break: at the end of the error line) and one error line, and writes nothing."""
     path = write_study(project, f"study: bad\n{text}")
     code, errors = _run(project, tmp_path / "out", capsys)
     assert code == 2
-    assert any(e.startswith(f"error: {path}:{line}: ") and message in e for e in errors), errors
+    assert any(f"{e}\n".startswith(f"error: {path}:{line}: ") and message in f"{e}\n" for e in errors), errors
+    assert len(errors) == 1, errors
     assert not (tmp_path / "out").exists()
 
 
@@ -81,14 +89,18 @@ def test_every_problem_of_a_study_is_reported_at_once(linear_project: Path, tmp_
     assert any(f"{path}:11: " in e and "got 1.0 (no number of samples shows P = 1" in e for e in errors), errors
 
 
-def test_correlations_that_are_not_positive_definite_are_refused(linear_project: Path, tmp_path: Path,
-                                                                  write_study, capsys: pytest.CaptureFixture) -> None:
-    path = write_study(linear_project, f"""
+#: The head of a study of Part.x and Part.y, indented as the tests' texts (write_study dedents them).
+X_AND_Y = f"""
         study: bad
         {PLAN.strip()}
         inputs:
           Part.x: {{distribution: normal, sigma: 1 mm, source: s}}
-          Part.y: {{distribution: normal, sigma: 0.1 kg, source: s}}
+          Part.y: {{distribution: normal, sigma: 0.1 kg, source: s}}"""
+
+
+def test_correlations_that_are_not_positive_definite_are_refused(linear_project: Path, tmp_path: Path,
+                                                                  write_study, capsys: pytest.CaptureFixture) -> None:
+    path = write_study(linear_project, f"""{X_AND_Y}
           Part.delay: {{distribution: uniform, low: 0 s, high: 1 ms, source: s}}
         correlations:
           - {{inputs: [Part.x, Part.y], rho: 0.9, source: s}}
@@ -126,6 +138,18 @@ X_INPUT = "inputs:\n  Part.x: {distribution: normal, sigma: 1 mm, source: s}\n"
     (f"plan: {{method: monte-carlo, samples: '10', seed: 1}}\n{X_INPUT}", 2, "plan.samples"),
     (f"plan: {{method: monte-carlo, samples: 10, seed: true}}\n{X_INPUT}", 2, "plan.seed"),
     (f"{PLAN}{X_INPUT}targets: {{REQ-L-001: true}}\n", 5, "targets.REQ-L-001"),
+    (f"{PLAN}inputs:\n  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: true\n"
+     "    source: s\n", 7, "inputs.Part.x.within: Input should be a valid number"),
+    (f"{PLAN}inputs:\n  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: '3'\n"
+     "    source: s\n", 7, "inputs.Part.x.within: Input should be a valid number"),
+    (f"{PLAN}inputs:\n  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: .nan\n"
+     "    source: s\n", 7, "inputs.Part.x.within: Input should be a finite number"),
+    (f"{PLAN}inputs:\n  Part.y: {{distribution: uniform, relative_half_width: true, source: s}}\n", 4,
+     "inputs.Part.y.relative_half_width: must be a number or a quantity such as '7.5 um', got True"),
+    (f"{PLAN}inputs:\n  Part.x:\n    distribution: normal\n    mean: true\n    sigma: 1 mm\n    source: s\n", 6,
+     "inputs.Part.x.mean: must be a number or a quantity"),
+    (f"{PLAN}{X_INPUT}correlations:\n  - {{inputs: [Part.x, Part.y], rho: .nan, source: s}}\n", 6,
+     "correlations.0.rho: Input should be a finite number"),
 ])
 def test_a_number_written_as_text_or_bool_is_refused(linear_project: Path, tmp_path: Path, write_study,
                                                       capsys: pytest.CaptureFixture, text: str, line: int,
@@ -141,3 +165,53 @@ def test_a_bad_sample_count_or_seed_on_the_command_line_names_its_option(linear_
                      "--out", str(tmp_path / "out")])
         assert code == 2
         assert capsys.readouterr().err == f"error: {message}\n"
+
+
+def test_a_usage_held_twice_and_a_pair_correlated_twice_are_refused(linear_project: Path, tmp_path: Path,
+                                                                    write_study, capsys: pytest.CaptureFixture) -> None:
+    path = write_study(linear_project, f"""{X_AND_Y}
+        correlations:
+          - {{inputs: [Part.x, Part.y], rho: 0, source: a}}
+          - {{inputs: [Part.y, Part.x], rho: 0.5, source: b}}
+        hold: [PAR-CAL, PAR-CAL]
+    """)
+    code, errors = _run(linear_project, tmp_path / "out", capsys)
+    assert code == 2
+    assert sorted(errors) == [f"error: {path}:8: correlations: Part.y and Part.x are correlated twice",
+                              f"error: {path}:9: hold: PAR-CAL is listed twice"]
+
+
+def test_impossible_bands_are_reported_with_the_other_problems_before_any_evaluation(
+        linear_project: Path, tmp_path: Path, write_study, capsys: pytest.CaptureFixture,
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    from mrdamper.robust import study  # noqa: PLC0415
+
+    def no_evaluation(*args: object) -> None:
+        raise AssertionError("the nominal design was evaluated")
+
+    monkeypatch.setattr(study, "nominal", no_evaluation)
+    path = write_study(linear_project, f"""
+        study: bad
+        {PLAN.strip()}
+        inputs:
+          Part.x: {{distribution: truncated-normal, sigma: 1 mm, low: 12 mm, high: 11 mm, source: s}}
+          Part.y: {{distribution: uniform, low: 4 kg, high: 3 kg, source: s}}
+          Part.delay: {{distribution: normal, mean: 0 s, relative_sigma: 5 %, source: s}}
+        targets: {{REQ-L-01: 0.9}}
+    """)
+    code, errors = _run(linear_project, tmp_path / "out", capsys)
+    assert code == 2
+    assert [e.split(": ", 2)[1] for e in errors] == [f"{path}:{n}" for n in (4, 5, 6, 7)], errors  # file order
+    assert "Part.x: low: must be below high, got low 12 and high 11 (in mm)" in errors[0]
+    assert "Part.y: high: must exceed low (4), got 3 (in kg)" in errors[1]
+    assert "Part.delay: sigma: must be positive" in errors[2]
+
+
+def test_a_file_of_control_characters_is_one_error_line(linear_project: Path, tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture) -> None:
+    path = linear_project / "robustness" / "default.yaml"
+    path.write_bytes(b"\x00\x01\x02")
+    code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--out", str(tmp_path / "out")])
+    err = capsys.readouterr().err
+    assert code == 2
+    assert err.startswith(f"error: {path}: malformed YAML: unacceptable character #x0000") and err.count("\n") == 1, err

@@ -288,3 +288,27 @@ def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thres
     spread = estimators.histogram(np.linspace(3100.0, 3400.0, 50))
     left, heights, widths, label = histogram_bars(spread, [3000.0, 4500.0])
     assert len(heights) == 30 and sum(heights) == 50 and label is None
+
+
+def test_samples_whose_value_is_infinite_are_counted_in_the_quantiles_and_said(linear_project: Path,
+                                                                               tmp_path: Path) -> None:
+    model = linear_project / "model" / "__init__.py"
+    text = model.read_text()
+    model.write_text("import math\n" + text.replace('return {"force": 3.0 * x + 5.0}',
+                                                    'return {"force": math.inf if x > 11.0 else 3.0 * x + 5.0}'))
+    result = run_study(linear_project, scheduler="serial")
+    data = summary.build(result)
+    line = _row(data, "REQ-L-001")
+    drawn = result.inputs[result.design.independent, result.study.paths.index("Part.x")]
+    above = int(np.sum(drawn > 11.0))
+    assert 0.1 * line["samples"] < above == line["fails"]  # x > 11 mm: F = inf > 38 N, and 3 x + 5 <= 38 N
+    assert line["infinite_values"] == {"negative": 0, "positive": above}
+    assert line["value_quantiles"]["p95"] == math.inf and line["margin_quantiles"]["p05"] == -math.inf
+    forces = np.where(drawn > 11.0, math.inf, 3.0 * drawn + 5.0)
+    assert line["value_quantiles"]["p50"] == pytest.approx(float(np.quantile(3.0 * drawn + 5.0, 0.5)), abs=0.5)
+    assert line["value_quantiles"]["p05"] == pytest.approx(float(np.quantile(np.sort(forces)[:-above], 0.05 * (
+        line["samples"] - 1) / (line["samples"] - above - 1))), rel=1e-12)
+    robust_report.write_report(data, tmp_path / "out")
+    written = _row(json.loads((tmp_path / "out" / "robustness.json").read_text()), "REQ-L-001")
+    assert written["value_quantiles"]["p95"] is None and written["infinite_values"]["positive"] == above
+    assert f"{above} at +inf" in (tmp_path / "out" / "robustness.html").read_text()
