@@ -22,6 +22,7 @@ from mrdamper.solvers import optimization, robust_design, spring
 from mrdamper.solvers.design_limits import DesignLimits
 from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
 
+from .design_tolerances import study_tolerances
 from .structure import GEOMETRY_PATHS
 
 ModelValue = Callable[[str, str], float]  # read(value path, unit): what a generator is given
@@ -90,16 +91,18 @@ def optimized_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
 def robust_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
     """{value path: (metres, "m", source)} of the chance-constrained design
     (:func:`mrdamper.solvers.robust_design.robust_design`: every constraint kept with k-sigma
-    margins under the default tolerances, checked by sampling), for the force targets of
-    :func:`design_targets` and the limits of :func:`design_limits`."""
+    margins under the tolerances of the project's default study, :func:`~model.design_tolerances.
+    study_tolerances`, checked by sampling), for the force targets of :func:`design_targets` and
+    the limits of :func:`design_limits`; the tolerances are part of the cache key."""
     forces, velocity = design_targets(read)
     limits = design_limits(read)
+    tolerances = study_tolerances(read)
 
     def compute() -> dict[str, float]:
-        generated = robust_design.generated_geometry(GEOMETRY_PATHS, forces, velocity, limits)
+        generated = robust_design.generated_geometry(GEOMETRY_PATHS, tolerances, forces, velocity, limits)
         return {path: value for path, (value, _, _) in generated.items()}
 
-    values = _cached("robust-geometry", (forces, velocity, limits), compute)
+    values = _cached("robust-geometry", (forces, velocity, limits, tolerances), compute)
     return {path: (value, "m", robust_design.SOURCE) for path, value in values.items()}
 
 

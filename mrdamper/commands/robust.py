@@ -22,7 +22,7 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="'serial' (this process, no Dask), or a Dask scheduler address such as "
                         "tcp://host:8786 (default: a local Dask cluster of worker processes)")
     parser.add_argument("--workers", type=int, default=None,
-                        help="worker processes of the local cluster (default: one per core)")
+                        help="worker processes of the local cluster (default: one per core; not with --scheduler)")
     parser.add_argument("--out", type=Path, default=Path("build/robust"),
                         help="folder for robustness.json/.csv/.html and histograms/ (default: build/robust)")
     parser.add_argument("--json", action="store_true", help="print robustness.json on stdout")
@@ -74,6 +74,9 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
+    if args.workers is not None and args.scheduler is not None:
+        raise LoadError("--workers sizes the local cluster; with --scheduler the cluster's own workers run the "
+                        "study (start them with dask worker --nworkers N)")
     check_replaceable(args.out, REPORT_FOLDER)  # before the study, not after it
 
     def progress(done: int, total: int) -> None:

@@ -2,8 +2,9 @@
 of its own elements (:func:`mrdamper.sysml.assembly.assemble`), never by editing the graph.
 
 - *sampled computed values*: a value a usage computes (the calibrated viscosity) is cut from its
-  producer, so that a sample's override sets it (the evaluator lets a producer's output replace
-  an override); the producer still runs for its other outputs.
+  producer, so that in the study's model a sample's override is its only source (the evaluator
+  would keep an override over a producer's output anyway); the producer still runs for its
+  other outputs.
 - *held usages* (``hold:`` of a study): decisions taken once at design time, such as the PID
   gains tuned on the nominal car, keep their nominal outputs in every sample. The usage is
   replaced by one of the same id, owner, outputs and (for a case) verified requirements, typed

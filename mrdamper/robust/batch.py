@@ -18,6 +18,7 @@ code, the value and the margin of every requirement.
 from __future__ import annotations
 
 import functools
+import hashlib
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass, field
@@ -173,10 +174,21 @@ def nominal_overrides(base: Nominal, paths: Iterable[str]) -> dict[str, float]:
     return found
 
 
-def warm(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...] = ()) -> int:
+def warm(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...] = ()) -> str:
     """Prepare this process for a study (``Client.run`` calls it on every worker); returns the
-    number of requirements, so a caller can check that every worker sees the same project."""
-    return len(prepared(root, variant, paths, held).nominal.requirement_ids)
+    :func:`fingerprint` of its nominal results, so a caller can check that every worker gives the
+    study what the caller itself does."""
+    return fingerprint(prepared(root, variant, paths, held).nominal)
+
+
+def fingerprint(base: Nominal) -> str:
+    """A digest of the nominal verdicts: the requirement ids and every status, value and margin to
+    the bit. Processes that give a study the same results give the same one; another mrdamper,
+    other project files or other numerical libraries almost always give another."""
+    digest = hashlib.sha256("\n".join(base.requirement_ids).encode())
+    for column in verdict_row(base.verdicts):
+        digest.update(column.tobytes())
+    return digest.hexdigest()[:16]
 
 
 def verdict_row(verdicts: list[Verdict], infinite: dict[str, tuple[float, float]] | None = None
@@ -236,5 +248,5 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache",
-           "evaluate_batch", "infinite_values", "loaded", "nominal", "nominal_overrides", "prepared", "verdict_row",
-           "warm"]
+           "evaluate_batch", "fingerprint", "infinite_values", "loaded", "nominal", "nominal_overrides", "prepared",
+           "verdict_row", "warm"]

@@ -54,7 +54,7 @@ from typing import Any
 from mrdamper.atomic import handler_during, signals_deferred
 from mrdamper.errors import MrdamperError
 from mrdamper.robust.allocator import keep_freed_memory
-from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, warm
+from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, fingerprint, nominal, warm
 
 SERIAL = "serial"
 #: Reruns of a task that raised (a worker that died is rescheduled by Dask whatever this says).
@@ -210,12 +210,28 @@ def evaluate_on_worker(task: BatchTask) -> BatchResult:
 
 
 def prepare_worker(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...] = ()
-                   ) -> int:
+                   ) -> str:
     """:func:`~mrdamper.robust.batch.warm` with freed memory kept for reuse first, so that the
     worker's nominal evaluation already runs under the settings its tasks make (the function
-    ``Client.run`` calls on every worker); returns the number of requirements."""
+    ``Client.run`` calls on every worker); returns the fingerprint of its nominal results."""
     keep_freed_memory()
     return warm(root, variant, paths, held)
+
+
+def _check_workers(seen: dict[str, object], expected: str) -> None:
+    """ClusterError unless every worker prepared the study (``seen``: address -> the fingerprint
+    of its nominal results, or the exception it raised) and gives the nominal design what this
+    process does (``expected``): results that depend on the worker would not be the same bits on
+    every cluster."""
+    hint = ("every worker needs this mrdamper with the robust extra, the project at the same path and "
+            "the same libraries")
+    for address, found in sorted(seen.items()):
+        if isinstance(found, BaseException):
+            raise ClusterError(f"the worker at {address} cannot prepare the study: {found} ({hint})")
+    differ = sorted(address for address, found in seen.items() if found != expected)
+    if differ:
+        raise ClusterError(f"{len(differ)} of {len(seen)} workers give the nominal design other results than this "
+                           f"process (first: {differ[0]}): {hint}")
 
 
 def _distributed() -> Any:  # noqa: ANN401 - the module
@@ -230,9 +246,8 @@ def _distributed() -> Any:  # noqa: ANN401 - the module
 def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> list[BatchResult]:  # noqa: ANN401
     distributed = _distributed()
     first = tasks[0]
-    seen = client.run(prepare_worker, first.root, first.variant, first.paths, first.held)
-    if len(set(seen.values())) > 1:
-        raise ClusterError(f"the workers see different projects (requirement counts {sorted(set(seen.values()))})")
+    seen = client.run(prepare_worker, first.root, first.variant, first.paths, first.held, on_error="return")
+    _check_workers(seen, fingerprint(nominal(first.root, first.variant)))
     run = uuid.uuid4().hex[:12]
     futures = [client.submit(evaluate_on_worker, task, key=f"mrdamper-robust-{run}-{i:06d}", retries=RETRIES,
                              pure=False) for i, task in enumerate(tasks)]

@@ -4,7 +4,7 @@ The deterministic optimum (:func:`mrdamper.solvers.optimization.optimized_design
 constraints (outer diameter, coil current density, off-state force cap), so any machining
 tolerance or fluid batch spread flips about half of them. Here each constraint of
 :func:`~mrdamper.solvers.optimization.saturation_aware_problem` is met with a margin of k
-standard deviations of that constraint's margin under :data:`DEFAULT_TOLERANCES`, estimated by
+standard deviations of that constraint's margin under given :class:`Tolerances`, estimated by
 sampling (not by linearization):
 
 1. sample the tolerances at the current design and take, per constraint, the shift
@@ -20,8 +20,9 @@ sampling (not by linearization):
    depend on the design), then check the final design by a fresh sample: the fraction of
    samples meeting each constraint.
 
-The tolerances are SI numbers here (solvers know no YAML); ``robustness/default.yaml`` states
-the same figures with their sources, and a test keeps the two equal. This module's sampler is
+The tolerances are SI numbers here (solvers know no YAML) and have no default: the project's
+``robust`` variant reads them from its default study, ``robustness/default.yaml``, where they
+are stated with their sources (``model/design_tolerances.py``). This module's sampler is
 deliberately plain (normal geometry and fluid, the two correlated pairs by their 2 x 2 Cholesky
 factors, uniform coil temperature rise); ``mrdamper robust`` checks the design again through the
 whole model with the study's exact distributions.
@@ -85,15 +86,6 @@ class Tolerances:
         positive("copper_coefficient_per_k", self.copper_coefficient_per_k)
 
 
-#: The default tolerances of ``robustness/default.yaml`` (sources there): R f7 (IT7 50-80 mm),
-#: g from the H8 bore and the f7 piston, Rc, L, t ISO 2768-m, MRF-132DG viscosity +/-17.9 % and
-#: yield stress +/-6.9 % (DS7015), coil 0-60 K above 20 C, copper 0.393 %/K; all bands +/-3 sigma.
-DEFAULT_TOLERANCES = Tolerances(
-    piston_radius_m=7.5 * UM / 3, core_radius_m=150.0 * UM / 3, pole_length_m=200.0 * UM / 3,
-    gap_m=13.7 * UM / 3, cylinder_thickness_m=200.0 * UM / 3, radius_gap_correlation=-0.55,
-    viscosity_relative=0.179 / 3, yield_stress_relative=0.069 / 3, fluid_correlation=0.39,
-    coil_temperature_rise_k=(0.0, 60.0), copper_coefficient_per_k=0.00393,
-)
 #: Constraints the check leaves out: the off-state cap moves with the raised floor (step 2), so the
 #: original cap (5 % above the nominal floor) is not a limit of the robust design.
 UNCHECKED = ("off_state_force_cap_N",)
@@ -216,7 +208,7 @@ class RobustDesign:
     check_samples: int
 
 
-def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tolerances = DEFAULT_TOLERANCES,
+def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT_SIGMAS,
                               samples: int = DEFAULT_SAMPLES, seed: int = DEFAULT_SEED, iterations: int = 4,
                               rtol: float = 0.05, fluid: CarlsonFluid | None = None,
                               force_range_n: tuple[float, float] | None = None,
@@ -252,33 +244,36 @@ def chance_constrained_design(*, sigmas: float = DEFAULT_SIGMAS, tolerances: Tol
 
 
 @functools.lru_cache(maxsize=8)
-def robust_design(force_range_n: tuple[float, float] | None = None,
+def robust_design(tolerances: Tolerances, force_range_n: tuple[float, float] | None = None,
                   velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
                   limits: DesignLimits = DEFAULT_LIMITS) -> RobustDesign:
     """The design of the project's ``robust`` variant: :func:`chance_constrained_design` with its
-    defaults (3 sigma, the default tolerances; deterministic, cached) for these force targets
-    (N, at ``velocity_m_per_s`` in m/s; default the section 4.3 corner's) and ``limits``."""
-    return chance_constrained_design(force_range_n=force_range_n, velocity_m_per_s=velocity_m_per_s, limits=limits)
+    defaults (3 sigma; deterministic, cached) under ``tolerances`` (the project's default study's)
+    for these force targets (N, at ``velocity_m_per_s`` in m/s; default the section 4.3
+    corner's) and ``limits``."""
+    return chance_constrained_design(tolerances=tolerances, force_range_n=force_range_n,
+                                     velocity_m_per_s=velocity_m_per_s, limits=limits)
 
 
 SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-aware optimum with 3-sigma "
-          "margins under robustness/default.yaml's tolerances)")
+          "margins under the tolerances of the project's robustness/default.yaml)")
 
 
-def generated_geometry(paths: Mapping[str, str], force_range_n: tuple[float, float] | None = None,
+def generated_geometry(paths: Mapping[str, str], tolerances: Tolerances,
+                       force_range_n: tuple[float, float] | None = None,
                        velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
                        limits: DesignLimits = DEFAULT_LIMITS) -> dict[str, tuple[float, str, str]]:
     """What a variant generator returns for the robust design: {paths[name]: (metres, "m", source)}
     for ``piston_radius``, ``core_radius``, ``pole_length``, ``gap``, ``cylinder_thickness`` and
     ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each;
-    the force targets and limits as for :func:`robust_design`."""
-    values = robust_design(force_range_n, velocity_m_per_s, limits).geometry.design_lengths()
+    the tolerances, force targets and limits as for :func:`robust_design`."""
+    values = robust_design(tolerances, force_range_n, velocity_m_per_s, limits).geometry.design_lengths()
     missing = sorted(set(values) - set(paths))
     if missing:
         raise ParameterError(f"needs a value path for {', '.join(missing)}", element="paths")
     return {paths[name]: (value, "m", SOURCE) for name, value in values.items()}
 
 
-__all__ = ["DEFAULT_SAMPLES", "DEFAULT_SIGMAS", "DEFAULT_TOLERANCES", "RobustDesign", "SOURCE", "Spread",
+__all__ = ["DEFAULT_SAMPLES", "DEFAULT_SIGMAS", "RobustDesign", "SOURCE", "Spread",
            "Tolerances", "chance_constrained_design", "generated_geometry", "margin_shifts", "robust_design",
            "sample_spread", "sampled_margins", "tightened"]

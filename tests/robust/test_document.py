@@ -215,3 +215,13 @@ def test_a_file_of_control_characters_is_one_error_line(linear_project: Path, tm
     err = capsys.readouterr().err
     assert code == 2
     assert err.startswith(f"error: {path}: malformed YAML: unacceptable character #x0000") and err.count("\n") == 1, err
+
+
+@pytest.mark.parametrize("scheduler", ["serial", "tcp://127.0.0.1:9"])
+def test_workers_with_a_scheduler_is_refused_not_ignored(linear_project: Path, tmp_path: Path, scheduler: str,
+                                                         capsys: pytest.CaptureFixture) -> None:
+    code = main(["robust", "--project", str(linear_project), "--scheduler", scheduler, "--workers", "3",
+                 "--out", str(tmp_path / "out")])
+    assert code == 2
+    assert capsys.readouterr().err.startswith("error: --workers sizes the local cluster; with --scheduler")
+    assert not (tmp_path / "out").exists()

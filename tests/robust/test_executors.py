@@ -141,3 +141,29 @@ def test_a_refused_connection_is_reported_at_once(linear_project: Path, tmp_path
                  "--samples", "10", "--out", str(tmp_path / "out")])
     assert code == 2
     assert f"cannot reach the Dask scheduler at tcp://127.0.0.1:{port}: Connection refused" in capsys.readouterr().err
+
+
+def test_a_worker_that_cannot_prepare_the_study_or_gives_other_results_is_refused_by_name() -> None:
+    from mrdamper.errors import LoadError  # noqa: PLC0415
+
+    executors._check_workers({"tcp://a:1": "f00d", "tcp://b:2": "f00d"}, "f00d")
+    lost = LoadError("no model package (model/__init__.py) in the project", file="/srv/project")
+    with pytest.raises(executors.ClusterError, match=r"the worker at tcp://b:2 cannot prepare the study: "
+                       r"/srv/project: no model package .* \(every worker needs this mrdamper"):
+        executors._check_workers({"tcp://a:1": "f00d", "tcp://b:2": lost}, "f00d")
+    with pytest.raises(executors.ClusterError, match=r"1 of 2 workers give the nominal design other results than "
+                       r"this process \(first: tcp://b:2\)"):
+        executors._check_workers({"tcp://a:1": "f00d", "tcp://b:2": "beef"}, "f00d")
+
+
+def test_the_fingerprint_follows_every_nominal_number_to_the_bit(linear_project: Path) -> None:
+    import dataclasses  # noqa: PLC0415
+
+    from mrdamper.robust.batch import fingerprint  # noqa: PLC0415
+
+    base = nominal(str(linear_project.resolve()), None)
+    first = base.verdicts[1]
+    assert first.value is not None
+    nudged = dataclasses.replace(first, value=float(np.nextafter(first.value, np.inf)))
+    other = dataclasses.replace(base, verdicts=[base.verdicts[0], nudged, *base.verdicts[2:]])
+    assert fingerprint(base) == fingerprint(dataclasses.replace(base)) != fingerprint(other)

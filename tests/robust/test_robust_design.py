@@ -3,16 +3,20 @@
 from __future__ import annotations
 
 import dataclasses
+import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
-import yaml
 
-from mrdamper.errors import ParameterError
+from model import design_tolerances
+from model.design_tolerances import study_tolerances
+from mrdamper.errors import LoadError, ParameterError
+from mrdamper.robust import document
+from mrdamper.robust.document import load_study
 from mrdamper.solvers import design_limits, optimization
 from mrdamper.solvers import robust_design as rd
-from mrdamper.sysml.units import parse_quantity
+from mrdamper.verify.project import load_project
 
 STUDY = Path(__file__).resolve().parents[2] / "robustness" / "default.yaml"
 GEOMETRY = {"MRDamper.Geometry.Piston.radius": "piston_radius_m", "MRDamper.Geometry.Piston.core_radius":
@@ -22,29 +26,38 @@ PATHS = {"piston_radius": "R", "core_radius": "Rc", "pole_length": "L", "gap": "
          "coil_width": "z", "rod_radius": "r"}
 
 
-def _si(text: str) -> float:
-    q = parse_quantity(text)
-    return float(q.to_base_units().magnitude)
+def _no_value(path: str, unit: str) -> float:
+    raise AssertionError(f"the default study states every length's spread absolutely, yet {path} was read")
 
 
-def test_the_default_tolerances_are_those_of_the_default_study() -> None:
-    study = yaml.safe_load(STUDY.read_text())
-    inputs, tol = study["inputs"], rd.DEFAULT_TOLERANCES
+#: the tolerances of the built-in project's default study, as the robust variant reads them
+TOLERANCES = study_tolerances(_no_value)
+
+
+def test_the_design_reads_the_default_study_as_the_study_loader_does() -> None:
+    project = load_project(generate=False)
+    study = load_study(STUDY, project.model)
+    nominal = {spec.path: 1.0 for spec in study.inputs}  # only the fluid's spreads are relative: of 1
+    sigma = {spec.path: m.parameters()["sigma"] for spec, m in zip(study.inputs, study.marginals(nominal),
+                                                                   strict=True) if "sigma" in m.parameters()}
     for path, name in GEOMETRY.items():
-        assert getattr(tol, name) == pytest.approx(_si(inputs[path]["tolerance"]) / 3), path
-    assert tol.viscosity_relative == pytest.approx(_si(inputs["MRDamper.Fluid.viscosity"]["relative_tolerance"]) / 3)
-    yield_spread = inputs["MRDamper.Fluid.yield_scale"]["relative_tolerance"]
-    assert tol.yield_stress_relative == pytest.approx(_si(yield_spread) / 3)
-    heating = inputs["MRDamper.Electromagnet.Coil.max_current"]
-    assert tol.coil_temperature_rise_k == tuple(_si(t) for t in heating["temperature_rise"])
-    assert tol.copper_coefficient_per_k == pytest.approx(_si(heating["coefficient"]))
-    rho = {tuple(c["inputs"]): c["rho"] for c in study["correlations"]}
-    assert tol.radius_gap_correlation == rho[("MRDamper.Geometry.Piston.radius", "MRDamper.Geometry.Gap.thickness")]
-    assert tol.fluid_correlation == rho[("MRDamper.Fluid.viscosity", "MRDamper.Fluid.yield_scale")]
+        assert project.model.element(path).unit == "m"
+        assert getattr(TOLERANCES, name) == pytest.approx(sigma[path], rel=1e-12), path
+    assert TOLERANCES.viscosity_relative == pytest.approx(sigma["MRDamper.Fluid.viscosity"], rel=1e-12)
+    assert TOLERANCES.yield_stress_relative == pytest.approx(sigma["MRDamper.Fluid.yield_scale"], rel=1e-12)
+    heating = next(m for spec, m in zip(study.inputs, study.marginals(nominal | {
+        "MRDamper.Electromagnet.Coil.max_current": 2.0}), strict=True) if spec.kind == "coil-heating").parameters()
+    assert TOLERANCES.coil_temperature_rise_k == (heating["temperature_rise_low_K"], heating["temperature_rise_high_K"])
+    assert TOLERANCES.copper_coefficient_per_k == pytest.approx(heating["coefficient_per_K"])
+    rho = {frozenset(c["inputs"]): c["rho"] for c in study.correlations}
+    assert TOLERANCES.radius_gap_correlation == rho[frozenset(("MRDamper.Geometry.Piston.radius",
+                                                               "MRDamper.Geometry.Gap.thickness"))]
+    assert TOLERANCES.fluid_correlation == rho[frozenset(("MRDamper.Fluid.viscosity", "MRDamper.Fluid.yield_scale"))]
+    assert design_tolerances.TOLERANCE_SIGMAS == document.TOLERANCE_SIGMAS
 
 
 def test_the_sampled_spread_has_the_stated_sigmas_and_correlations() -> None:
-    tol = rd.DEFAULT_TOLERANCES
+    tol = TOLERANCES
     spread = rd.sample_spread(tol, 20000, seed=1, max_current_a=2.0)
     assert spread.offsets_m[:, 0].std() == pytest.approx(tol.piston_radius_m, rel=0.03)
     assert spread.offsets_m[:, 3].std() == pytest.approx(tol.gap_m, rel=0.03)
@@ -72,13 +85,13 @@ def test_tightening_moves_every_limit_inward_by_its_shift() -> None:
 def test_the_robust_design_meets_each_constraint_with_high_probability_but_the_package() -> None:
     # with the network's leakage the 3-sigma problem has no design inside the 80 mm package (docs/robustness.md):
     # the search returns the least violation, which keeps every other constraint at P >= 0.99
-    design = rd.robust_design()
+    design = rd.robust_design(TOLERANCES)
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     assert "outer_diameter_m" in violated
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
     assert below == {"outer_diameter_m"}, design.pass_fraction
     problem = optimization.saturation_aware_problem()
-    spread = rd.sample_spread(rd.DEFAULT_TOLERANCES, 400, seed=7, max_current_a=2.0)
+    spread = rd.sample_spread(TOLERANCES, 400, seed=7, max_current_a=2.0)
     optimum = rd.sampled_margins(optimization.optimized_geometry(), problem, spread)
     robust = rd.sampled_margins(design.geometry, problem, spread)
     assert np.mean(optimum["outer_diameter_m"] >= 0.0) < 0.7  # it sits on the 80 mm package limit
@@ -87,27 +100,27 @@ def test_the_robust_design_meets_each_constraint_with_high_probability_but_the_p
 
 
 def test_the_generator_gives_every_geometry_value_in_metres() -> None:
-    values = rd.generated_geometry(PATHS)
-    best = rd.robust_design().geometry
+    values = rd.generated_geometry(PATHS, TOLERANCES)
+    best = rd.robust_design(TOLERANCES).geometry
     assert set(values) == set(PATHS.values())
     assert values["g"] == (best.gap_m, "m", rd.SOURCE)
     assert values["r"][0] == pytest.approx(best.core_radius_m / 2)
     with pytest.raises(ParameterError, match="rod_radius"):
-        rd.generated_geometry({k: v for k, v in PATHS.items() if k != "rod_radius"})
+        rd.generated_geometry({k: v for k, v in PATHS.items() if k != "rod_radius"}, TOLERANCES)
 
 
 def test_impossible_tolerances_are_refused_by_name() -> None:
     with pytest.raises(ParameterError, match="gap_m"):
-        dataclasses.replace(rd.DEFAULT_TOLERANCES, gap_m=-1e-6)
+        dataclasses.replace(TOLERANCES, gap_m=-1e-6)
     with pytest.raises(ParameterError, match="coil_temperature_rise_k"):
-        dataclasses.replace(rd.DEFAULT_TOLERANCES, coil_temperature_rise_k=(60.0, 0.0))
+        dataclasses.replace(TOLERANCES, coil_temperature_rise_k=(60.0, 0.0))
 
 
 @pytest.mark.parametrize(("rise_k", "fits"), [((0.0, 60.0), False), ((0.0, 30.0), True), ((0.0, 0.0), True)])
 def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom(rise_k, fits) -> None:
     # the default study's coil runs 0-60 K above 20 C on a driver sized for 2 A cold; with half that
     # rise (or a current-regulated driver: no rise reaches the current) the 3-sigma design fits 80 mm
-    tolerances = dataclasses.replace(rd.DEFAULT_TOLERANCES, coil_temperature_rise_k=rise_k)
+    tolerances = dataclasses.replace(TOLERANCES, coil_temperature_rise_k=rise_k)
     design = rd.chance_constrained_design(tolerances=tolerances)
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
@@ -116,3 +129,46 @@ def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom
         assert optimization.outer_diameter(design.geometry) <= design_limits.MAX_OUTER_DIAMETER_M
     else:
         assert "outer_diameter_m" in violated and below == {"outer_diameter_m"}
+
+
+def test_an_edit_of_the_default_study_redesigns_the_robust_variant(tmp_path: Path,
+                                                                   monkeypatch: pytest.MonkeyPatch) -> None:
+    from model import variants  # noqa: PLC0415
+
+    optimized = load_project(variant="optimized").model
+    stand_in = {path: (optimized.element(path).default, "m", "stand-in") for path in variants.GEOMETRY_PATHS.values()}
+    seen: list[rd.Tolerances] = []
+
+    def design(paths: dict, tolerances: rd.Tolerances, *args: object) -> dict:
+        seen.append(tolerances)
+        return stand_in
+
+    root = tmp_path / "project"  # a copy of the built-in project, whose model reads its own study
+    for folder in ("model", "requirements", "analyses", "robustness", "variants"):
+        shutil.copytree(STUDY.parents[1] / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    monkeypatch.setattr(rd, "generated_geometry", design)
+    monkeypatch.setenv(variants.CACHE_ENV, str(tmp_path / "cache"))
+    for gap in ("40 um", "40 um", "41 um"):
+        (root / "robustness" / "default.yaml").write_text(STUDY.read_text().replace("tolerance: 13.7 um",
+                                                                                    f"tolerance: {gap}"))
+        load_project(root, variant="robust")
+    assert [t.gap_m for t in seen] == [pytest.approx(40e-6 / 3), pytest.approx(41e-6 / 3)]  # the second from the cache
+    assert dataclasses.replace(seen[0], gap_m=TOLERANCES.gap_m) == TOLERANCES
+
+
+@pytest.mark.parametrize(("old", "new", "message"), [
+    ("    tolerance: 0.2 mm\n    source: \"ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm\"\n",
+     "    half_width: 0.2 mm\n    source: x\n", "Piston.pole_length: the robust design takes a normal or"),
+    ("relative_tolerance: 17.9 %", "tolerance: 0.02 Pa*s", "Fluid.viscosity: the robust design needs one of "
+     "relative_sigma, relative_tolerance"),
+    ("temperature_rise: [0 K, 60 K]", "temperature_rise: [0 degC, 60 degC]", "°C has an offset"),
+])
+def test_a_study_the_robust_design_cannot_read_is_named(tmp_path: Path, old: str, new: str, message: str) -> None:
+    study = tmp_path / "default.yaml"
+    text = STUDY.read_text()
+    assert old in text
+    study.write_text(text.replace(old, new.replace("half_width", "distribution: uniform\n    half_width")
+                                  if "half_width" in new else new))
+    with pytest.raises(LoadError, match=message) as raised:
+        study_tolerances(_no_value, study)
+    assert raised.value.file == str(study) or str(study) in str(raised.value)
