@@ -10,19 +10,21 @@ the model; this reads only what the design needs, in the forms that loader reads
 (a test compares the two on the default study):
 
 - the five design lengths (R, Rc, L, g, t): a ``normal`` or ``truncated-normal`` spread, given
-  as ``sigma``, ``tolerance`` (+/- 3 sigma), ``relative_sigma`` or ``relative_tolerance`` (of the
-  variant's value); the design samples a plain normal of that sigma (a truncation only narrows
-  the study's spread, so the design's margins are the more cautious);
+  as ``sigma`` or ``tolerance`` (+/- 3 sigma); a relative form would be relative to a design
+  that is not made yet, and is refused. The design samples a plain normal of that sigma (a
+  truncation only narrows the study's spread, so the design's margins are the more cautious);
 - the fluid's viscosity and yield scale: the same kinds, relative (``relative_sigma`` or
   ``relative_tolerance``), since the calibration computes the values they apply to;
 - the coil's current: ``coil-heating`` (``temperature_rise`` in K, ``coefficient`` in 1/K);
+- none of them with a ``mean``: the design samples around itself (and the coil's full current
+  is the model's), so a study that moves a centre is refused rather than read in part;
 - the correlation of R with g and of the viscosity with the yield scale: their
   ``correlations`` entries, 0 when there is none.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -34,7 +36,6 @@ from mrdamper.sysml.units import convert, parse_quantity
 
 from .structure import GEOMETRY_PATHS
 
-ModelValue = Callable[[str, str], float]  # read(value path, unit), as a variant generator is given
 STUDY = Path("robustness") / "default.yaml"
 TOLERANCE_SIGMAS = 3.0  # a +/- tolerance band is +/- 3 sigma, as mrdamper.robust.document reads it
 LENGTHS = ("piston_radius", "core_radius", "pole_length", "gap", "cylinder_thickness")
@@ -48,21 +49,19 @@ def default_study(root: Path | None = None) -> Path:
     return (root or Path(__file__).resolve().parents[1]) / STUDY
 
 
-def study_tolerances(read: ModelValue, path: Path | None = None) -> Tolerances:
-    """The tolerances of the study at ``path`` (default: :func:`default_study`); ``read`` gives
-    the variant's values (a relative spread of a length applies to it). LoadError naming the
-    file and the input when the study lacks a spread the design needs or gives it another way."""
+def study_tolerances(path: Path | None = None) -> Tolerances:
+    """The tolerances of the study at ``path`` (default: :func:`default_study`). LoadError naming
+    the file and the input when the study lacks a spread the design needs or gives it another way."""
     path = path or default_study()
     study = _document(path)
     inputs, pairs = study.get("inputs") or {}, _correlations(study, path)
     try:
-        lengths = {f"{name}_m": _sigma(inputs, GEOMETRY_PATHS[name], path, lambda p: read(p, "m"), "m")
-                   for name in LENGTHS}
+        lengths = {f"{name}_m": _sigma(inputs, GEOMETRY_PATHS[name], path, "m") for name in LENGTHS}
         return Tolerances(
             **lengths,
             radius_gap_correlation=pairs.get(frozenset((GEOMETRY_PATHS["piston_radius"], GEOMETRY_PATHS["gap"])), 0.0),
-            viscosity_relative=_sigma(inputs, VISCOSITY, path, None, ""),
-            yield_stress_relative=_sigma(inputs, YIELD_SCALE, path, None, ""),
+            viscosity_relative=_sigma(inputs, VISCOSITY, path, None),
+            yield_stress_relative=_sigma(inputs, YIELD_SCALE, path, None),
             fluid_correlation=pairs.get(frozenset((VISCOSITY, YIELD_SCALE)), 0.0),
             **_heating(inputs, path),
         )
@@ -92,26 +91,23 @@ def _spec(inputs: Mapping[str, Any], value: str, path: Path, kinds: tuple[str, .
     if spec.get("distribution") not in kinds:
         raise LoadError(f"inputs: {value}: the robust design takes a {' or '.join(kinds)} distribution of it, "
                         f"got {spec.get('distribution')!r}", file=path)
+    if "mean" in spec:
+        raise LoadError(f"inputs: {value}: the robust design samples around its own design and takes no mean",
+                        file=path)
     return spec
 
 
-def _sigma(inputs: Mapping[str, Any], value: str, path: Path, nominal: Callable[[str], float] | None,
-           unit: str) -> float:
-    """The standard deviation of ``value``, in ``unit`` (a fraction of the value when ``nominal``
-    is None: the fluid's spreads, which only a relative form gives)."""
+def _sigma(inputs: Mapping[str, Any], value: str, path: Path, unit: str | None) -> float:
+    """The standard deviation of ``value`` in ``unit``, given as ``sigma`` or ``tolerance``; with
+    ``unit`` None as a fraction of the value, given as ``relative_sigma`` or ``relative_tolerance``
+    (the fluid's: the calibration computes the values they apply to)."""
     spec = _spec(inputs, value, path, NORMAL_KINDS)
-    forms = {"sigma": 1.0, "tolerance": TOLERANCE_SIGMAS, "relative_sigma": 1.0,
-             "relative_tolerance": TOLERANCE_SIGMAS}
-    given = [key for key in forms if key in spec]
-    allowed = [key for key in given if nominal is not None or key.startswith("relative_")]
-    if len(given) != 1 or not allowed:
-        ways = ", ".join(forms if nominal is not None else [k for k in forms if k.startswith("relative_")])
-        raise LoadError(f"inputs: {value}: the robust design needs one of {ways}", file=path)
-    key = allowed[0]
-    number = _quantity(spec[key], "" if key.startswith("relative_") else unit, f"{value}.{key}", path)
-    if key.startswith("relative_") and nominal is not None:
-        number *= abs(nominal(value))
-    return number / forms[key]
+    forms = ({"sigma": 1.0, "tolerance": TOLERANCE_SIGMAS} if unit is not None
+             else {"relative_sigma": 1.0, "relative_tolerance": TOLERANCE_SIGMAS})
+    given = [key for key in ("sigma", "tolerance", "relative_sigma", "relative_tolerance") if key in spec]
+    if len(given) != 1 or given[0] not in forms:
+        raise LoadError(f"inputs: {value}: the robust design needs one of {', '.join(forms)}", file=path)
+    return _quantity(spec[given[0]], unit or "", f"{value}.{given[0]}", path) / forms[given[0]]
 
 
 def _heating(inputs: Mapping[str, Any], path: Path) -> dict[str, Any]:

@@ -96,7 +96,7 @@ def robust_geometry(read: ModelValue) -> dict[str, tuple[float, str, str]]:
     the limits of :func:`design_limits`; the tolerances are part of the cache key."""
     forces, velocity = design_targets(read)
     limits = design_limits(read)
-    tolerances = study_tolerances(read)
+    tolerances = study_tolerances()
 
     def compute() -> dict[str, float]:
         generated = robust_design.generated_geometry(GEOMETRY_PATHS, tolerances, forces, velocity, limits)

@@ -47,7 +47,7 @@ from mrdamper.robust import distributions as dist
 from mrdamper.robust.sampling import PLANS, correlation_factor
 from mrdamper.sysml.elements import Requirement, Strict, ValueProperty
 from mrdamper.sysml.graph import SystemModel
-from mrdamper.sysml.units import convert, is_finite_number, parse_quantity
+from mrdamper.sysml.units import convert, difference_unit, has_offset, is_finite_number, parse_quantity
 from mrdamper.verify.documents import load_document
 from mrdamper.verify.yamlio import LineIndex
 
@@ -359,10 +359,11 @@ def _quantity(raw: Raw, unit: str, key: str, *, bare: bool = False, difference: 
         raise UnitError(f"{raw!r} is not a quantity")
     q = parse_quantity(raw)
     written = f"{q.units:~}"
-    if difference and convert(0.0, written, unit) != 0.0:
+    if difference and has_offset(written):
         raise UnitError(f"{raw!r}: {written} is a temperature scale with an offset, and this is a difference; "
                         "write it in K or delta_degC")
-    value = convert(q.magnitude, written, unit)  # by the unit's name: '6 %' is 0.06, not 6
+    # by the unit's name: '6 %' is 0.06, not 6; a difference of degC values is in delta_degC
+    value = convert(q.magnitude, written, difference_unit(unit) if difference else unit)
     if not math.isfinite(value):
         raise ParameterError(f"must be finite, got {raw!r}")
     return value

@@ -76,20 +76,23 @@ def quantiles(values: np.ndarray, levels: Sequence[float] = QUANTILES) -> dict[s
     """Quantiles ``p05``, ``p50``, ... of the values that are numbers (NaN, a sample without a
     value, left out; None when there is none), by ``numpy.quantile``'s linear interpolation
     (Hyndman and Fan's type 7). A value of +/-inf (a response that never settles) takes its
-    place at its end of the order: a quantile that reaches it is +/-inf (numpy would give NaN)."""
+    place at its end of the order: a quantile that reaches it is +/-inf (numpy would give NaN),
+    and one between a -inf and a +inf is the nearer of the two."""
     data = np.asarray(values, float)
-    data = np.sort(data[~np.isnan(data)])
+    data = data[~np.isnan(data)]
     if data.size == 0:
         return None
     q = np.array([in_range("level", q, 0.0, 1.0) for q in levels])
     if np.all(np.isfinite(data)):
-        found = np.quantile(data, q)
+        found = np.quantile(data, q)  # on the data as given: numpy's order of -0.0 and 0.0
     else:
+        data = np.sort(data)
         position = (data.size - 1) * q
         below = np.floor(position).astype(int)
         weight = position - below
         a, b = data[below], data[np.minimum(below + 1, data.size - 1)]
-        found = np.where((weight == 0.0) | np.isinf(a), a, b)  # an infinite neighbour with weight wins
+        # an infinite neighbour with weight wins; between -inf and +inf, the nearer (+inf at halfway)
+        found = np.where((weight == 0.0) | (np.isinf(a) & (np.isfinite(b) | (weight < 0.5))), a, b)
         both = np.isfinite(a) & np.isfinite(b)
         found[both] = _lerp(a[both], b[both], weight[both])
     return {f"p{round(100 * level):02d}": float(v) for level, v in zip(levels, found, strict=True)}
@@ -101,7 +104,7 @@ def _lerp(a: np.ndarray, b: np.ndarray, t: np.ndarray) -> np.ndarray:
     diff = b - a
     out = a + diff * t
     np.subtract(b, diff * (1.0 - t), out=out, where=t >= 0.5)
-    return np.where(a == b, a, out)
+    return out
 
 
 def histogram(values: np.ndarray, bins: int = 30) -> dict[str, list[float]] | None:

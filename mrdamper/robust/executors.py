@@ -179,8 +179,9 @@ def _start_up_shielded() -> Iterator[None]:
     the cluster, rather than every worker printing its traceback; nor may it be lost while the
     workers start, which takes seconds on a loaded machine. The multiprocessing resource tracker
     is started first, because starting it unblocks the signals in the thread that starts it.
-    Without ``pthread_sigmask`` (Windows) SIGINT is ignored during the start instead, as an
-    ignored signal stays ignored in a child."""
+    Without ``pthread_sigmask`` (Windows) SIGINT is ignored during the start instead; a Ctrl-C
+    then is lost, and whether the workers take one is not checked there (on POSIX an ignored
+    signal stays ignored in a child; Windows does not carry it over)."""
     if not hasattr(signal, "pthread_sigmask"):
         with handler_during(signal.SIGINT, signal.SIG_IGN):
             yield

@@ -87,7 +87,21 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
             f"cannot convert {from_unit or 'dimensionless'} to {to_unit or 'dimensionless'}"
             f" ({source.dimensionality} vs {target.dimensionality})"
         )
-    return float(Quantity(value, source).to(target).magnitude)
+    try:
+        return float(Quantity(value, source).to(target).magnitude)
+    except pint.errors.PintError as err:  # a difference (delta_degC) to a scale with an offset (degC)
+        raise UnitError(f"cannot convert {from_unit} to {to_unit} ({' '.join(str(err).split())})") from None
+
+
+def has_offset(unit: str) -> bool:
+    """Whether ``unit`` is a temperature scale with an offset (degC, degF): 0 in it is not 0 K."""
+    return parse_unit(unit).dimensionality == ureg.kelvin.dimensionality and convert(0.0, unit, "K") != 0.0
+
+
+def difference_unit(unit: str) -> str:
+    """The unit of a difference of two values in ``unit``: ``delta_degree_Celsius`` for degC (a
+    scale with an offset), ``unit`` itself otherwise."""
+    return f"delta_{parse_unit(unit):D}" if has_offset(unit) else unit
 
 
 def format_unit(unit: str) -> str:

@@ -225,3 +225,14 @@ def test_workers_with_a_scheduler_is_refused_not_ignored(linear_project: Path, t
     assert code == 2
     assert capsys.readouterr().err.startswith("error: --workers sizes the local cluster; with --scheduler")
     assert not (tmp_path / "out").exists()
+
+
+def test_a_spread_of_a_temperature_in_degc_is_a_difference() -> None:
+    from mrdamper.errors import UnitError  # noqa: PLC0415
+    from mrdamper.robust.document import _number  # noqa: PLC0415
+
+    assert _number("sigma", "2 K", "degC") == _number("sigma", "2 delta_degC", "degC") == 2.0
+    assert _number("half_width", "5 K", "degC") == 5.0
+    assert _number("mean", "30 degC", "K") == pytest.approx(303.15)
+    with pytest.raises(UnitError, match="a temperature scale with an offset"):
+        _number("sigma", "2 degC", "degC")

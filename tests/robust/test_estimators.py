@@ -149,3 +149,19 @@ def test_samples_to_show_refuses_a_target_of_one() -> None:
 def test_z95_is_the_normal_quantile() -> None:
     assert estimators.Z95 == pytest.approx(1.959963984540054)
     assert 0.5 * math.erfc(-estimators.Z95 / math.sqrt(2)) == pytest.approx(0.975)
+
+
+def test_quantiles_are_numpys_bits_on_finite_values_and_take_infinities_at_their_ends() -> None:
+    rng = np.random.default_rng(3)
+    for _ in range(200):
+        x = rng.normal(size=int(rng.integers(1, 30)))
+        x[rng.random(x.size) < 0.3] = 0.0
+        x[rng.random(x.size) < 0.3] = -0.0
+        found = estimators.quantiles(np.append(x, np.nan), (0.05, 0.5, 0.95))
+        assert np.array(list(found.values())).tobytes() == np.quantile(x, (0.05, 0.5, 0.95)).tobytes()
+    assert estimators.quantiles(np.array([1.0, 2.0, 3.0, np.inf, np.inf])) == {"p05": 1.2, "p50": 3.0, "p95": np.inf}
+    assert estimators.quantiles(np.array([-np.inf, 1.0, 2.0, 3.0]), (0.0, 0.05, 0.5)) == {
+        "p00": -np.inf, "p05": -np.inf, "p50": 1.5}
+    assert estimators.quantiles(np.array([-np.inf, np.inf]), (0.25, 0.5, 0.75)) == {
+        "p25": -np.inf, "p50": np.inf, "p75": np.inf}  # the nearer of two opposite infinities
+    assert estimators.quantiles(np.array([np.nan, np.nan])) is None

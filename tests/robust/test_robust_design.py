@@ -26,12 +26,8 @@ PATHS = {"piston_radius": "R", "core_radius": "Rc", "pole_length": "L", "gap": "
          "coil_width": "z", "rod_radius": "r"}
 
 
-def _no_value(path: str, unit: str) -> float:
-    raise AssertionError(f"the default study states every length's spread absolutely, yet {path} was read")
-
-
 #: the tolerances of the built-in project's default study, as the robust variant reads them
-TOLERANCES = study_tolerances(_no_value)
+TOLERANCES = study_tolerances()
 
 
 def test_the_design_reads_the_default_study_as_the_study_loader_does() -> None:
@@ -161,6 +157,9 @@ def test_an_edit_of_the_default_study_redesigns_the_robust_variant(tmp_path: Pat
      "    half_width: 0.2 mm\n    source: x\n", "Piston.pole_length: the robust design takes a normal or"),
     ("relative_tolerance: 17.9 %", "tolerance: 0.02 Pa*s", "Fluid.viscosity: the robust design needs one of "
      "relative_sigma, relative_tolerance"),
+    ("tolerance: 7.5 um", "relative_tolerance: 0.023 %", "Piston.radius: the robust design needs one of sigma, "
+     "tolerance"),
+    ("tolerance: 13.7 um", "tolerance: 13.7 um\n    mean: 1.6 mm", "Gap.thickness: the robust design samples around"),
     ("temperature_rise: [0 K, 60 K]", "temperature_rise: [0 degC, 60 degC]", "°C has an offset"),
 ])
 def test_a_study_the_robust_design_cannot_read_is_named(tmp_path: Path, old: str, new: str, message: str) -> None:
@@ -170,5 +169,5 @@ def test_a_study_the_robust_design_cannot_read_is_named(tmp_path: Path, old: str
     study.write_text(text.replace(old, new.replace("half_width", "distribution: uniform\n    half_width")
                                   if "half_width" in new else new))
     with pytest.raises(LoadError, match=message) as raised:
-        study_tolerances(_no_value, study)
+        study_tolerances(study)
     assert raised.value.file == str(study) or str(study) in str(raised.value)
