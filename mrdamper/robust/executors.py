@@ -197,16 +197,22 @@ def _start_up_shielded() -> Iterator[None]:
             signal.pthread_sigmask(signal.SIG_SETMASK, previous)  # a pending SIGINT is deferred here
 
 
-def evaluate_on_worker(task: BatchTask) -> BatchResult:
+def evaluate_on_worker(task: BatchTask, expected: str | None = None) -> BatchResult:
     """:func:`~mrdamper.robust.batch.evaluate_batch` on one numba thread, with freed memory kept
     for reuse (:func:`~mrdamper.robust.allocator.keep_freed_memory`): the function a Dask task
     runs. numba's thread count is per calling thread, so it is set here, in the thread that runs
-    the batch, whatever the worker's environment says."""
+    the batch, whatever the worker's environment says. Given the ``expected`` fingerprint of the
+    nominal results (the client's), a worker whose own differs refuses the batch: one that joined
+    the cluster after the study's check of the workers cannot slip other results in."""
     import numba  # noqa: PLC0415 - loaded by the model anyway
 
     keep_freed_memory()
     if numba.get_num_threads() != 1:
         numba.set_num_threads(1)
+    if expected is not None and warm(task.root, task.variant, task.paths, task.held) != expected:
+        raise ClusterError("this worker gives the nominal design other results than the command: every worker "
+                           "needs this mrdamper with the robust extra, the project at the same path and the same "
+                           "libraries")
     return evaluate_batch(task)
 
 
@@ -248,10 +254,11 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
     distributed = _distributed()
     first = tasks[0]
     seen = client.run(prepare_worker, first.root, first.variant, first.paths, first.held, on_error="return")
-    _check_workers(seen, fingerprint(nominal(first.root, first.variant)))
+    expected = fingerprint(nominal(first.root, first.variant))
+    _check_workers(seen, expected)
     run = uuid.uuid4().hex[:12]
-    futures = [client.submit(evaluate_on_worker, task, key=f"mrdamper-robust-{run}-{i:06d}", retries=RETRIES,
-                             pure=False) for i, task in enumerate(tasks)]
+    futures = [client.submit(evaluate_on_worker, task, expected, key=f"mrdamper-robust-{run}-{i:06d}",
+                             retries=RETRIES, pure=False) for i, task in enumerate(tasks)]
     position = {future.key: i for i, future in enumerate(futures)}
     results: list[BatchResult | None] = [None] * len(tasks)
     done = 0

@@ -167,3 +167,13 @@ def test_the_fingerprint_follows_every_nominal_number_to_the_bit(linear_project:
     nudged = dataclasses.replace(first, value=float(np.nextafter(first.value, np.inf)))
     other = dataclasses.replace(base, verdicts=[base.verdicts[0], nudged, *base.verdicts[2:]])
     assert fingerprint(base) == fingerprint(dataclasses.replace(base)) != fingerprint(other)
+
+
+def test_a_task_on_a_worker_whose_nominal_results_differ_is_refused(linear_project: Path) -> None:
+    from mrdamper.robust.batch import fingerprint  # noqa: PLC0415
+
+    task = _first_task(linear_project)
+    expected = fingerprint(nominal(task.root, task.variant))
+    assert evaluate_on_worker(task, expected).statuses.shape[0] == task.values.shape[0]
+    with pytest.raises(executors.ClusterError, match="this worker gives the nominal design other results"):
+        evaluate_on_worker(task, "0123456789abcdef")
