@@ -46,6 +46,7 @@ def build():
             ValueProperty(name="delay", unit="s", default=0.0),
             ValueProperty(name="label", unit="", default="plain"),
             ValueProperty(name="teeth", unit="", default=12.0, domain="count"),
+            ValueProperty(name="temp", unit="degC", default=20.0),
         ]),
         ConstraintBlock(id="Line", function=_line, equation="F = 3 x + 5",
                         parameters=[Parameter(name="x", unit="mm"), Parameter(name="delay", unit="s"),

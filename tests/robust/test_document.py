@@ -5,6 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
+from hypothesis import HealthCheck, example, given, settings
+from hypothesis import strategies as st
 
 from mrdamper.cli import main
 from mrdamper.robust import executors
@@ -236,3 +238,69 @@ def test_a_spread_of_a_temperature_in_degc_is_a_difference() -> None:
     assert _number("mean", "30 degC", "K") == pytest.approx(303.15)
     with pytest.raises(UnitError, match="a temperature scale with an offset"):
         _number("sigma", "2 degC", "degC")
+
+
+_QUANTITIES = st.sampled_from(["1 mm", "0.5 mm", "-1 mm", "0 mm", "12 mm", "nan mm", "inf mm", "2 kg", "5 %", "-5 %",
+                               "2 K", "2 degC", "2 delta_degC", "0.004 1/K", "1 furlong", "mm", "", "1e400 mm", "3 s"])
+_VALUES = st.one_of(st.none(), st.booleans(), st.integers(-3, 3), st.floats(allow_nan=True), _QUANTITIES,
+                    st.text(max_size=6), st.lists(_QUANTITIES, max_size=3))
+
+
+@st.composite
+def _input_specs(draw: st.DrawFn) -> dict:
+    """An input as a study might write it: a complete shape of its distribution (the keys one of
+    its ways takes) with quantities, some impossible, sometimes a mean, sometimes one key of
+    anything at all."""
+    from mrdamper.robust.document import SHAPES, SPREADS  # noqa: PLC0415
+
+    kind = draw(st.sampled_from([*SHAPES, "truncated-normal", "beta"]))
+    if kind == "truncated-normal":
+        keys = [draw(st.sampled_from(SPREADS)), *draw(st.sampled_from([("within",), ("low", "high")]))]
+    else:
+        keys = list(draw(st.sampled_from(SHAPES.get(kind, (("sigma",),)))))
+    if draw(st.booleans()):
+        keys.append("mean")
+    spec = {"distribution": kind, "source": "s", **{key: draw(_QUANTITIES) for key in keys}}
+    if "within" in spec:
+        spec["within"] = draw(st.one_of(st.floats(), st.integers(-1, 4)))
+    if "temperature_rise" in spec:
+        spec["temperature_rise"] = draw(st.lists(_QUANTITIES, min_size=2, max_size=2))
+    if draw(st.integers(0, 3)) == 0:
+        spec[draw(st.sampled_from(["mean", "sigma", "low", "within", "source", "extra"]))] = draw(_VALUES)
+    return spec
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@example(path="Part.temp", spec={"distribution": "normal", "source": "s", "sigma": "2 K", "mean": "2 delta_degC"},
+         rho=0.0, centre=10.0)  # pint's own DimensionalityError used to escape as an internal error
+@example(path="Part.temp", spec={"distribution": "uniform", "source": "s", "half_width": "5 delta_degC"}, rho=0.1,
+         centre=-2.0)
+@example(path="Part.x", spec={"distribution": "truncated-normal", "source": "s", "sigma": "1 mm", "low": "0.5 mm",
+                              "high": "1 mm"}, rho=0.0, centre=10.0)  # a band that misses the centre
+@given(path=st.sampled_from(["Part.x", "Part.y", "Part.delay", "Part.temp", "Part.teeth", "Part.label", "Part.nope"]),
+       spec=_input_specs(), rho=st.one_of(st.floats(-1.0, 1.0), _VALUES), centre=st.sampled_from([10.0, 0.0, -2.0]))
+def test_random_study_inputs_load_or_are_refused_by_line_never_crash(linear_project: Path, path: str, spec: dict,
+                                                                      rho: object, centre: float) -> None:
+    """Whatever an input says, the study loads and its distributions build around any nominal
+    centre, or every problem is one line naming the file; nothing else is raised."""
+    import yaml  # noqa: PLC0415
+
+    from mrdamper.errors import MrdamperError  # noqa: PLC0415
+    from mrdamper.robust.document import load_study  # noqa: PLC0415
+    from mrdamper.verify.project import load_project  # noqa: PLC0415
+
+    document = {"study": "fuzz", "plan": {"samples": 4, "seed": 1},
+                "inputs": {"Part.x": {"distribution": "normal", "sigma": "1 mm", "source": "s"}, path: spec},
+                "correlations": [{"inputs": ["Part.x", path], "rho": rho, "source": "s"}]}
+    file = linear_project / "robustness" / "fuzz.yaml"
+    file.write_text(yaml.safe_dump(document))
+    model = _LINEAR_MODELS.setdefault(str(linear_project), load_project(linear_project, generate=False).model)
+    try:
+        study = load_study(file, model)
+        study.marginals({p: centre for p in study.paths})  # the nominal centres
+    except MrdamperError as err:
+        for line in str(err).splitlines():
+            assert str(file) in line, str(err)
+
+
+_LINEAR_MODELS: dict[str, object] = {}
