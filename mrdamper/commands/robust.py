@@ -71,6 +71,7 @@ def _run(args: argparse.Namespace) -> int:
     from mrdamper.export.robust_report import REPORT_FOLDER, render_json, write_report  # noqa: PLC0415
     from mrdamper.robust import summary  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
+    from mrdamper.verify.run import judged_run  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
@@ -86,7 +87,9 @@ def _run(args: argparse.Namespace) -> int:
     result = run_study(args.project, args.variant, study_file=args.study, samples=args.samples, seed=args.seed,
                        method=args.plan, scheduler=args.scheduler, workers=args.workers, progress=progress)
     data = summary.build(result)
-    write_report(data, args.out)
+    base = result.nominal  # the design the study samples around, verified: its report set goes beside
+    evaluated_s = sum(node.seconds for node in base.evaluation.nodes.values())
+    write_report(data, args.out, judged_run(base.project, base.evaluation, evaluated_s))
     failed = summary.failed_targets(data)
     _warn(data)
     if args.json:
@@ -112,7 +115,8 @@ COMMAND = Command(
     "with units and sources, a Monte Carlo, Latin hypercube or Sobol' plan, probability targets), evaluate "
     "every requirement on every sample in batches that are Dask tasks, and report per requirement P(PASS) "
     "with a 95 % Wilson interval, quantiles of value and margin and the input that drives it (Sobol' "
-    "indices on a sobol plan, else Spearman rank correlation), into robustness.json/.csv/.html in --out.",
+    "indices on a sobol plan, else Spearman rank correlation), into robustness.json/.csv/.html in --out, "
+    "beside the report set of the nominal design's verification (traceability.*, evidence, diagrams, site).",
     add_arguments=_add_arguments,
     run=_run,
     exit_codes="  0  every probability target is met (its 95 % Wilson lower bound reaches it)\n"

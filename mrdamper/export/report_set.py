@@ -62,11 +62,21 @@ RENDER_FOLDER = "render"  # inside the run's cache folder: SVGs by renderer, for
 
 
 def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None = None) -> ReportSet:
-    """Matrix (json, md, csv, html, junit), evidence plots, every diagram and the site, into ``out``;
-    the site shows each requirement's change since ``baseline`` (a loaded traceability.json) when given."""
+    """Matrix (json, md, csv, html, junit), evidence plots, every diagram and the site, into ``out``
+    (replaced whole); the site shows each requirement's change since ``baseline`` (a loaded
+    traceability.json) when given."""
+    with atomic.atomic_folder(out, REPORT_FOLDER) as staging:
+        data = write_into(run, staging, baseline)
+        files = sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file())
+    return ReportSet(data, files)
+
+
+def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | None = None) -> dict:
+    """The files of :func:`write_all` into ``staging``, a folder being written (another report
+    set's, as the robustness study's, may hold them too); the traceability data."""
     data = traceability.matrix(run.project.name, run.project.variant, run.verdicts)
     renders = None if run.cache_folder is None else run.cache_folder / RENDER_FOLDER
-    with atomic.atomic_folder(out, REPORT_FOLDER) as staging, render.kept_in(renders):
+    with render.kept_in(renders):
         for node_id in evidence_nodes(run.evaluation):
             result = run.evaluation.nodes[node_id]
             plot_series(f"{node_id} ({run.project.variant})", result.series, staging / evidence_path(node_id),
@@ -81,8 +91,7 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
         atomic.write_text(staging / "traceability.html", page)
         atomic.write_text(staging / "junit.xml", render_junit(data))
         write_site(run, data, staging, baseline)
-        files = sorted(str(p.relative_to(staging)) for p in staging.rglob("*") if p.is_file())
-    return ReportSet(data, files)
+    return data
 
 
 def update_baseline(run: VerificationRun, data: dict) -> None:

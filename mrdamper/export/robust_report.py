@@ -2,7 +2,10 @@
 
 Reads the plain data of :func:`mrdamper.robust.summary.build` (never computes physics or
 statistics) and writes the whole set into a staging folder swapped into place
-(:func:`mrdamper.atomic.atomic_folder`), so a failed run leaves the previous reports. The PNGs
+(:func:`mrdamper.atomic.atomic_folder`), so a failed run leaves the previous reports. Given the
+study's nominal verification, the folder is the verification's report set too
+(:func:`mrdamper.export.report_set.write_into`: the traceability matrix, evidence, diagrams and
+site of the design the study samples around), and the robustness page links to it. The PNGs
 carry no software or time stamp, so the same data give the same bytes.
 """
 
@@ -17,14 +20,18 @@ from pathlib import Path
 from typing import Any
 
 from mrdamper.atomic import ReportFolder, atomic_folder, write_bytes, write_text
+from mrdamper.export import report_set
 from mrdamper.export.html import COLOURS
 from mrdamper.export.traceability import criterion_label, format_number
+from mrdamper.verify.run import VerificationRun
 
 HISTOGRAM_FOLDER = "histograms"
 MAIN_FILE = "robustness.json"  # what marks a folder as an earlier study's reports
-#: A study's report folder: what :func:`write_report` writes at its top level.
-REPORT_FOLDER = ReportFolder(MAIN_FILE, frozenset({MAIN_FILE, "robustness.csv", "robustness.html",
-                                                   HISTOGRAM_FOLDER}))
+#: The robustness files of a study's report folder, at its top level.
+STUDY_FILES = frozenset({MAIN_FILE, "robustness.csv", "robustness.html", HISTOGRAM_FOLDER})
+#: A study's report folder: what :func:`write_report` writes at its top level (the nominal
+#: verification's report set as well, when it is given).
+REPORT_FOLDER = ReportFolder(MAIN_FILE, STUDY_FILES | report_set.REPORT_FOLDER.names)
 TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven": COLOURS["ERROR"]}
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
@@ -244,8 +251,9 @@ def _fallbacks(data: dict[str, Any]) -> list[str]:
     return ["<h2>Batch functions that failed</h2>", note, f"<ul>{items}</ul>"]
 
 
-def render_html(data: dict[str, Any]) -> str:
-    """The robustness page: plan, P(PASS) table, inputs, and per requirement its histogram and indices."""
+def render_html(data: dict[str, Any], *, verification: bool = False) -> str:
+    """The robustness page: plan, P(PASS) table, inputs, and per requirement its histogram and
+    indices; with ``verification``, a link to the nominal design's report set beside it."""
     plan, s = data["plan"], data["summary"]
     method = ("Sobol' indices (SALib; S1 Saltelli 2010, ST Jansen 1999)" if data["sensitivity"] == "sobol"
               else "Spearman rank correlation")
@@ -256,6 +264,8 @@ def render_html(data: dict[str, Any]) -> str:
         f"seed {plan['seed']}. Driver: {escape(method)}. Targets: {s['targets']} ({s['met']} met, {s['missed']} "
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target)."
         f"{_errors(s)}</p>",
+        *([f'<p>The design the study samples around, verified: <a href="traceability.html">traceability.html</a> '
+           f'and <a href="{report_set.SITE_FOLDER}/index.html">the site</a>.</p>'] if verification else []),
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
         "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th>"
@@ -269,13 +279,17 @@ def render_html(data: dict[str, Any]) -> str:
             f"<style>{_STYLE}</style></head><body>\n" + "\n".join(body) + "\n</body></html>\n")
 
 
-def write_report(data: dict[str, Any], out: Path) -> list[Path]:
+def write_report(data: dict[str, Any], out: Path, nominal: VerificationRun | None = None) -> list[Path]:
     """Write robustness.json, .csv, .html and the histograms into ``out`` (replaced whole, when it
-    is new, empty or an earlier study's reports); the files written, relative to ``out``."""
+    is new, empty or an earlier study's reports), and with the ``nominal`` verification (the
+    design the study samples around) its report set too; the files written, relative to ``out``."""
     written: list[Path] = []
     with atomic_folder(out, REPORT_FOLDER) as staging:
+        if nominal is not None:
+            report_set.write_into(nominal, staging)
+            written += sorted(p.relative_to(staging) for p in staging.rglob("*") if p.is_file())
         for name, text in ((MAIN_FILE, render_json(data)), ("robustness.csv", render_csv(data)),
-                           ("robustness.html", render_html(data))):
+                           ("robustness.html", render_html(data, verification=nominal is not None))):
             write_text(staging / name, text)
             written.append(Path(name))
         for r in data["requirements"]:
@@ -285,5 +299,5 @@ def write_report(data: dict[str, Any], out: Path) -> list[Path]:
     return written
 
 
-__all__ = ["CSV_COLUMNS", "MAIN_FILE", "REPORT_FOLDER", "describe_driver", "histogram_bars", "histogram_path",
-           "render_csv", "render_html", "render_histogram", "render_json", "write_report"]
+__all__ = ["CSV_COLUMNS", "MAIN_FILE", "REPORT_FOLDER", "STUDY_FILES", "describe_driver", "histogram_bars",
+           "histogram_path", "render_csv", "render_html", "render_histogram", "render_json", "write_report"]

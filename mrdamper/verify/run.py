@@ -104,6 +104,14 @@ def verify(root: Path | None = None, variant: str | None = None, *, full_rules: 
         evaluator = Evaluator(code_version(project.root), cache=store, progress=shown)
         evaluation = evaluator.evaluate(project.model, overrides)
     store.prune()
+    return judged_run(project, evaluation, time.perf_counter() - started, store.folder)
+
+
+def judged_run(project: Project, evaluation: Evaluation, seconds: float, folder: Path | None = None
+               ) -> VerificationRun:
+    """The verification of ``evaluation`` (made by :func:`verify`, or elsewhere: the robustness
+    study's nominal one), its verdicts judged with the requirements' places and their evidence
+    plots attached; ``seconds`` its wall time, ``folder`` its cache folder (None: none)."""
     verdicts = judge(project.model, evaluation, project.where)
     attach_evidence(project, evaluation, verdicts)
-    return VerificationRun(project, evaluation, verdicts, time.perf_counter() - started, store.folder)
+    return VerificationRun(project, evaluation, verdicts, seconds, folder)

@@ -277,7 +277,16 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     assert sorted(p.name for p in tmp_path.iterdir()) == ["linear", "results"]  # no staging folder
     assert main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "50",
                  "--out", str(tmp_path / "fresh")]) == 1
-    assert {p.name for p in (tmp_path / "fresh").iterdir()} == robust_report.REPORT_FOLDER.names  # what it writes
+    # what it writes: the study's files beside the report set `mrdamper verify` writes for the same design
+    main(["verify", "--project", str(linear_project), "--out", str(tmp_path / "verified")])
+    verified = {p.relative_to(tmp_path / "verified") for p in (tmp_path / "verified").rglob("*") if p.is_file()}
+    fresh = {p.relative_to(tmp_path / "fresh") for p in (tmp_path / "fresh").rglob("*") if p.is_file()}
+    assert {p.parts[0] for p in fresh - verified} == {"robustness.json", "robustness.csv", "robustness.html",
+                                                      "histograms"}
+    assert verified <= fresh and {p.parts[0] for p in fresh} <= robust_report.REPORT_FOLDER.names
+    for name in verified:
+        assert (tmp_path / "fresh" / name).read_bytes() == (tmp_path / "verified" / name).read_bytes(), name
+    assert 'href="traceability.html"' in (tmp_path / "fresh" / "robustness.html").read_text()
 
 
 def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thresholds() -> None:
