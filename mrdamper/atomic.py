@@ -138,7 +138,7 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
     if not entries or (kind.main_file in entries and entries <= kind.names):
         return
     foreign = sorted(entries - kind.names)
-    what = (f"{', '.join(foreign[:3])}{' ...' if len(foreign) > 3 else ''}, which no earlier report wrote"
+    what = (f"{', '.join(foreign[:3])}{' ...' if len(foreign) > 3 else ''}, which these reports never write"
             if kind.main_file in entries else f"other files and no {kind.main_file} of an earlier report")
     raise OutputError(f"holds {what}; the reports replace their folder whole, which would delete them: give a new "
                       "or empty folder", element=str(target))

@@ -71,7 +71,7 @@ def _run(args: argparse.Namespace) -> int:
     from mrdamper.export.robust_report import REPORT_FOLDER, render_json, write_report  # noqa: PLC0415
     from mrdamper.robust import summary  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
-    from mrdamper.verify.run import judged_run  # noqa: PLC0415
+    from mrdamper.verify.run import cache_folder, judged_run  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
@@ -87,9 +87,10 @@ def _run(args: argparse.Namespace) -> int:
     result = run_study(args.project, args.variant, study_file=args.study, samples=args.samples, seed=args.seed,
                        method=args.plan, scheduler=args.scheduler, workers=args.workers, progress=progress)
     data = summary.build(result)
-    base = result.nominal  # the design the study samples around, verified: its report set goes beside
+    base = result.nominal  # the variant's nominal design, verified: its report set goes beside
     evaluated_s = sum(node.seconds for node in base.evaluation.nodes.values())
-    write_report(data, args.out, judged_run(base.project, base.evaluation, evaluated_s))
+    write_report(data, args.out, judged_run(base.project, base.evaluation, evaluated_s,
+                                            cache_folder(base.project.root)))  # renders kept as verify keeps them
     failed = summary.failed_targets(data)
     _warn(data)
     if args.json:

@@ -5,7 +5,7 @@ statistics) and writes the whole set into a staging folder swapped into place
 (:func:`mrdamper.atomic.atomic_folder`), so a failed run leaves the previous reports. Given the
 study's nominal verification, the folder is the verification's report set too
 (:func:`mrdamper.export.report_set.write_into`: the traceability matrix, evidence, diagrams and
-site of the design the study samples around), and the robustness page links to it. The PNGs
+site of the variant's nominal design), and the robustness page links to it. The PNGs
 carry no software or time stamp, so the same data give the same bytes.
 """
 
@@ -264,7 +264,7 @@ def render_html(data: dict[str, Any], *, verification: bool = False) -> str:
         f"seed {plan['seed']}. Driver: {escape(method)}. Targets: {s['targets']} ({s['met']} met, {s['missed']} "
         f"missed, {s['unproven']} unproven: the 95 % Wilson lower bound must reach the target)."
         f"{_errors(s)}</p>",
-        *([f'<p>The design the study samples around, verified: <a href="traceability.html">traceability.html</a> '
+        *(["<p>The variant's nominal design, verified: <a href=\"traceability.html\">traceability.html</a> "
            f'and <a href="{report_set.SITE_FOLDER}/index.html">the site</a>.</p>'] if verification else []),
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
@@ -282,7 +282,7 @@ def render_html(data: dict[str, Any], *, verification: bool = False) -> str:
 def write_report(data: dict[str, Any], out: Path, nominal: VerificationRun | None = None) -> list[Path]:
     """Write robustness.json, .csv, .html and the histograms into ``out`` (replaced whole, when it
     is new, empty or an earlier study's reports), and with the ``nominal`` verification (the
-    design the study samples around) its report set too; the files written, relative to ``out``."""
+    variant's nominal design) its report set too; the files written, relative to ``out``."""
     written: list[Path] = []
     with atomic_folder(out, REPORT_FOLDER) as staging:
         if nominal is not None:

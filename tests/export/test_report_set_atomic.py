@@ -110,7 +110,7 @@ def test_an_empty_folder_and_an_earlier_report_are_replaced_but_not_one_with_for
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 1
     (out / "my_notes.txt").write_text("mine")
     assert main(["verify", "--project", str(springmass), "--out", str(out)]) == 2
-    assert f"error: {out}: holds my_notes.txt, which no earlier report wrote;" in capsys.readouterr().err
+    assert f"error: {out}: holds my_notes.txt, which these reports never write;" in capsys.readouterr().err
     assert (out / "my_notes.txt").read_text() == "mine" and (out / "traceability.json").is_file()
 
 
