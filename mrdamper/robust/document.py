@@ -55,7 +55,6 @@ STUDY_FOLDER = "robustness"
 DEFAULT_STUDY = "default.yaml"
 
 
-
 def _raw(value: object) -> str | float:
     """A number or a quantity as YAML writes it: a string, or an int or float (not a bool)."""
     if isinstance(value, str) or (isinstance(value, (int, float)) and not isinstance(value, bool)):
