@@ -32,7 +32,7 @@ import yaml
 
 from mrdamper.errors import LoadError, MrdamperError
 from mrdamper.solvers.robust_design import Tolerances
-from mrdamper.sysml.units import convert, parse_quantity
+from mrdamper.sysml.units import convert, difference_unit, has_offset, parse_quantity
 
 from .structure import GEOMETRY_PATHS
 
@@ -141,9 +141,9 @@ def _quantity(raw: object, unit: str, where: str, path: Path, *, difference: boo
             raise LoadError(f"{where}: expected a quantity with a unit, got {raw!r}", file=path)
         q = parse_quantity(raw)
         written = f"{q.units:~}"
-        if difference and convert(0.0, written, unit) != 0.0:
+        if difference and has_offset(written):
             raise LoadError(f"{where}: {written} has an offset; a difference takes K or delta_degC", file=path)
-        return convert(q.magnitude, written, unit)
+        return convert(q.magnitude, written, difference_unit(unit) if difference else unit)
     except LoadError:
         raise
     except MrdamperError as err:

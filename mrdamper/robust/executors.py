@@ -73,6 +73,10 @@ DROPPED_DASK_SETTING = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOL
 #: for the dashboard's profile page), which the local cluster turns off.
 PROFILER_SETTING = "distributed.worker.profile.enabled"
 
+#: What a worker of a study needs (the end of the errors that refuse one).
+WORKER_NEEDS = ("every worker needs this mrdamper with the robust extra, the project at the same path and the same "
+                "libraries")
+
 Progress = Callable[[int, int], None]
 
 
@@ -210,9 +214,7 @@ def evaluate_on_worker(task: BatchTask, expected: str | None = None) -> BatchRes
     if numba.get_num_threads() != 1:
         numba.set_num_threads(1)
     if expected is not None and warm(task.root, task.variant, task.paths, task.held) != expected:
-        raise ClusterError("this worker gives the nominal design other results than the command: every worker "
-                           "needs this mrdamper with the robust extra, the project at the same path and the same "
-                           "libraries")
+        raise ClusterError(f"this worker gives the nominal design other results than the command: {WORKER_NEEDS}")
     return evaluate_batch(task)
 
 
@@ -230,15 +232,13 @@ def _check_workers(seen: dict[str, object], expected: str) -> None:
     of its nominal results, or the exception it raised) and gives the nominal design what this
     process does (``expected``): results that depend on the worker would not be the same bits on
     every cluster."""
-    hint = ("every worker needs this mrdamper with the robust extra, the project at the same path and "
-            "the same libraries")
     for address, found in sorted(seen.items()):
         if isinstance(found, BaseException):
-            raise ClusterError(f"the worker at {address} cannot prepare the study: {found} ({hint})")
+            raise ClusterError(f"the worker at {address} cannot prepare the study: {found} ({WORKER_NEEDS})")
     differ = sorted(address for address, found in seen.items() if found != expected)
     if differ:
         raise ClusterError(f"{len(differ)} of {len(seen)} workers give the nominal design other results than this "
-                           f"process (first: {differ[0]}): {hint}")
+                           f"process (first: {differ[0]}): {WORKER_NEEDS}")
 
 
 def _distributed() -> Any:  # noqa: ANN401 - the module
@@ -276,5 +276,5 @@ def _on_client(client: Any, tasks: Sequence[BatchTask], report: Progress) -> lis
 
 
 __all__ = ["CONNECT_TIMEOUT_S", "DROPPED_DASK_SETTING", "PROFILER_SETTING", "RETRIES", "SERIAL", "SINGLE_THREADED",
-           "WORKER_TIMEOUT_S", "ClusterError", "describe", "evaluate_on_worker", "local_cluster", "prepare_worker",
-           "run_batches"]
+           "WORKER_NEEDS", "WORKER_TIMEOUT_S", "ClusterError", "describe", "evaluate_on_worker", "local_cluster",
+           "prepare_worker", "run_batches"]
