@@ -4,7 +4,8 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
 
 1. the cost of one sample of a batch against one warm deterministic evaluation (numba kernels
    compiled, no cached result) of every requirement, both in this process on one numba thread and
-   with freed memory kept for reuse, as a study's worker runs (medians of ``K`` evaluations and of
+   with freed memory kept for reuse and the prepared study frozen out of the garbage collector's
+   walks, as a study's worker runs (medians of ``K`` evaluations and of
    ``K`` batches), with nothing held and with the study's held usages (the PID design, the skyhook
    band), against the target (within 3 x the warm evaluation divided by the number of
    requirements), and the share of a sample the FEM cross-check of the magnetics takes (the usages
@@ -38,7 +39,7 @@ cli.limit_blas_threads()  # as the command line does, before numpy loads
 
 import numpy as np  # noqa: E402
 
-from mrdamper.robust.allocator import keep_freed_memory  # noqa: E402
+from mrdamper.robust.allocator import freeze_long_lived, keep_freed_memory  # noqa: E402
 from mrdamper.robust.batch import (  # noqa: E402
     BatchTask,
     ResultStore,
@@ -98,6 +99,7 @@ def per_sample_cost(count: int, repeat: int = 3) -> None:
     sample_s = 0.0
     for held in ((), study.held):
         prepared(None, None, study.paths, held)
+        freeze_long_lived()  # as a worker prepared for the study does
         times = []
         for k in range(repeat if held else 1):
             started = time.perf_counter()

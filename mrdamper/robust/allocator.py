@@ -1,5 +1,6 @@
-"""glibc's allocator set for a process that evaluates a study's batches: freed memory is kept for
-reuse instead of being handed back to the system and faulted in again.
+"""How a process that evaluates a study's batches keeps its memory: glibc's allocator set so that
+freed memory is kept for reuse instead of being handed back to the system and faulted in again,
+and the long-lived objects of a prepared study kept out of the cyclic garbage collector's way.
 
 A sample allocates and frees the same large arrays over and over: each simulation's record (up to
 25 MB for a batch of 8), the field solver's Newton arrays, the metrics' filtered series. glibc
@@ -29,12 +30,23 @@ only where the memory comes from changes.
 The settings are made at run time, so they hold on a worker started by ``dask worker`` as well as
 on the local cluster's (see :mod:`mrdamper.robust.executors`). Under a preloaded allocator
 (jemalloc, tcmalloc), glibc's ``mallopt`` still answers yes and changes nothing.
+
+The garbage collector: a prepared study (the model, its nominal results, the compiled kernels'
+dispatchers) is some 270,000 tracked objects that live as long as the process, and every full
+(oldest-generation) collection walks them all: 170-200 ms each, twice in 128 samples of one
+process on 2026-12-25 (2.7-3.4 ms a sample), landing in whichever block happened to allocate
+(benchmarks/robust.py once showed the coil-current block at 21 ms a sample instead of 3).
+:func:`freeze_long_lived` collects once and moves what survives to the permanent generation
+(``gc.freeze``): the same 128 samples then spent 11-13 ms in full collections in all. Objects
+frozen are still freed when their last reference goes; only a cycle among them that later
+becomes garbage is never collected (a prepared study stays until the process ends anyway).
 """
 
 from __future__ import annotations
 
 import ctypes
 import functools
+import gc
 import os
 import platform
 import sys
@@ -72,5 +84,15 @@ def keep_freed_memory() -> bool:
     return all(taken)
 
 
+def freeze_long_lived() -> int:
+    """Collect cyclic garbage once and move every object that survives out of the collector's
+    generations (``gc.freeze``), for a process that has just prepared a study: the full
+    collections of its batches then walk only the objects made since. Returns the number of
+    objects now frozen."""
+    gc.collect()
+    gc.freeze()
+    return gc.get_freeze_count()
+
+
 __all__ = ["MMAP_THRESHOLD_BYTES", "OPT_OUT", "SETTINGS", "TOP_PAD_BYTES", "TRIM_THRESHOLD_BYTES",
-           "keep_freed_memory"]
+           "freeze_long_lived", "keep_freed_memory"]

@@ -27,7 +27,10 @@ Newton steps is mapped and faulted in afresh. The local cluster starts its worke
 (glibc's default): in one process a sample took 0.55-0.56 s without it and 0.64-0.80 s with
 it, with 5 x the page faults (61,000 against 12,000 a sample). Every task, and a serial study,
 then also makes glibc's settings that keep freed memory for reuse
-(:func:`~mrdamper.robust.allocator.keep_freed_memory`), on any cluster.
+(:func:`~mrdamper.robust.allocator.keep_freed_memory`), on any cluster. A Dask worker prepared for
+a study (:func:`prepare_worker`) then freezes what the preparation left out of the garbage
+collector's full collections (:func:`~mrdamper.robust.allocator.freeze_long_lived`); a serial
+study does not (its process may live on).
 
 Profiler: a Dask worker's event loop samples the stack of the thread that runs the task every
 10 ms, for the dashboard's profile page. The
@@ -53,7 +56,7 @@ from typing import Any
 
 from mrdamper.atomic import handler_during, signals_deferred
 from mrdamper.errors import MrdamperError
-from mrdamper.robust.allocator import keep_freed_memory
+from mrdamper.robust.allocator import freeze_long_lived, keep_freed_memory
 from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, fingerprint, nominal, warm
 
 SERIAL = "serial"
@@ -97,7 +100,8 @@ def run_batches(tasks: Sequence[BatchTask], *, scheduler: str | None = None, wor
                 progress: Progress | None = None) -> list[BatchResult]:
     """Evaluate every batch; results in the order of ``tasks``. A serial run sets this process's
     allocator for the rest of its life (:func:`~mrdamper.robust.allocator.keep_freed_memory`),
-    as every Dask task sets its worker's."""
+    as every Dask task sets its worker's, but freezes nothing: it may run in a process that lives
+    on (a notebook, a test session), whose cyclic garbage a freeze would keep."""
     if not tasks:
         return []
     report = progress or (lambda done, total: None)
@@ -221,10 +225,14 @@ def evaluate_on_worker(task: BatchTask, expected: str | None = None) -> BatchRes
 def prepare_worker(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...] = ()
                    ) -> str:
     """:func:`~mrdamper.robust.batch.warm` with freed memory kept for reuse first, so that the
-    worker's nominal evaluation already runs under the settings its tasks make (the function
-    ``Client.run`` calls on every worker); returns the fingerprint of its nominal results."""
+    worker's nominal evaluation already runs under the settings its tasks make, and what it
+    prepared then frozen out of the garbage collector's walks
+    (:func:`~mrdamper.robust.allocator.freeze_long_lived`): the function ``Client.run`` calls on
+    every worker. Returns the fingerprint of its nominal results."""
     keep_freed_memory()
-    return warm(root, variant, paths, held)
+    found = warm(root, variant, paths, held)
+    freeze_long_lived()
+    return found
 
 
 def _check_workers(seen: dict[str, object], expected: str) -> None:

@@ -154,9 +154,48 @@ def test_every_task_and_a_serial_run_make_the_settings(monkeypatch: pytest.Monke
     assert calls == ["set", "set"]
 
 
-def test_a_worker_makes_the_settings_before_its_nominal_evaluation(monkeypatch: pytest.MonkeyPatch) -> None:
+def test_a_worker_makes_the_settings_before_its_nominal_evaluation_and_freezes_after(
+        monkeypatch: pytest.MonkeyPatch) -> None:
     calls: list[str] = []
     monkeypatch.setattr(executors, "keep_freed_memory", lambda: calls.append("set") or True)
     monkeypatch.setattr(executors, "warm", lambda *args: calls.append("warm") or 43)
+    monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
     assert executors.prepare_worker(None, None, ("a.b",), ()) == 43
-    assert calls == ["set", "warm"]
+    assert calls == ["set", "warm", "freeze"]
+
+
+def test_a_serial_run_freezes_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls: list[str] = []
+    monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
+    monkeypatch.setattr(executors, "evaluate_batch", lambda task: task)
+    assert executors.run_batches(["a"], scheduler=executors.SERIAL) == ["a"]  # type: ignore[list-item]
+    assert calls == []
+
+
+# In a process of its own (a freeze would keep this test session's cyclic garbage): garbage made
+# before the freeze is collected, what is alive is frozen and still freed by its last reference.
+FREEZE = """
+import gc, json, weakref
+from mrdamper.robust.allocator import freeze_long_lived
+gc.disable()  # no automatic collection: only the freeze's own collects the garbage
+class Node:
+    pass
+garbage = Node()
+garbage.self = garbage
+dead = weakref.ref(garbage)
+del garbage
+alive = [Node() for _ in range(50_000)]
+kept = weakref.ref(alive[0])
+frozen = freeze_long_lived()
+result = {"frozen": frozen, "count": gc.get_freeze_count(), "collected": dead() is None}
+del alive
+result["freed"] = kept() is None
+print(json.dumps(result))
+"""
+
+
+def test_the_freeze_collects_first_and_keeps_what_lives() -> None:
+    done = subprocess.run([sys.executable, "-c", FREEZE], capture_output=True, text=True, timeout=120, check=True)
+    result = json.loads(done.stdout)
+    assert result["collected"] and result["freed"]
+    assert result["frozen"] == result["count"] >= 50_000
