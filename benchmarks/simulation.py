@@ -76,7 +76,7 @@ def main() -> None:
         if n == 1:
             print(f"  numba: {numba.get_num_threads()} threads, threading layer {numba.threading_layer()}, "
                   f"{os.cpu_count()} CPUs")
-        wall, cpu = _best_with_cpu(lambda cars=cars: simulate_batch(cars, damper, road, **batch_kwargs),
+        wall, cpu = _best_with_cpu(lambda cars=cars, kw=batch_kwargs: simulate_batch(cars, damper, road, **kw),
                                    2 if n > 1000 else 3)
         print(f"  {n:6d} variants  {wall:8.3f} s wall  {n * 10.0 / wall:12.0f} simulated s / wall s"
               f"  ({n * 10.0 / cpu:6.0f} per CPU s)")

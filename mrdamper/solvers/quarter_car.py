@@ -295,7 +295,7 @@ def _reference(
             uc_hist[k], v_hist[k] = hold
         lo, hi = start + 1e-10 * max(1.0, start), stop - 1e-10 * max(1.0, stop)
 
-        def rhs(t: float, y: np.ndarray, lo: float = lo, hi: float = hi) -> np.ndarray:
+        def rhs(t: float, y: np.ndarray, lo: float = lo, hi: float = hi, hold: list[float] = hold) -> np.ndarray:
             tc = min(max(t, lo), hi)
             full[:size] = y
             _k.derivative(

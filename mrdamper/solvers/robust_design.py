@@ -227,7 +227,7 @@ def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT
     geometry = optimization.optimized_geometry(force_range_n, velocity_m_per_s, limits)
     shifts = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
     result = None
-    for iteration in range(1, count("iterations", iterations) + 1):
+    for iteration in range(1, count("iterations", iterations) + 1):  # noqa: B007 - the count taken is returned
         result = optimization.optimize(problem=tightened(problem, shifts), min_step=1e-4, fluid=fluid)
         geometry = result.geometry
         new = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)

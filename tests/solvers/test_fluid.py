@@ -28,7 +28,7 @@ def test_yield_stress_rises_monotonically_and_is_zero_without_field():
     for fluid in (CarlsonFluid(), PolynomialFluid()):
         assert fluid.yield_stress_pa(0.0) == 0.0
         values = [fluid.yield_stress_pa(h) for h in range(1000, 400_000, 5000)]
-        assert all(b >= a for a, b in zip(values, values[1:]))
+        assert all(b >= a for a, b in zip(values, values[1:], strict=False))
         assert max(values) <= fluid.saturation_yield_stress_pa + 1e-9
 
 

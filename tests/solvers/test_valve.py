@@ -36,7 +36,7 @@ def test_viscous_force_matches_the_parallel_plate_closed_form():
 def test_force_increases_with_current_at_the_design_velocity():
     curve = valve.force_current_curve(GEO, 0.5, fluid=FLUID, points=11)
     totals = [f.total_n for f in curve]
-    assert all(b > a for a, b in zip(totals, totals[1:]))
+    assert all(b > a for a, b in zip(totals, totals[1:], strict=False))
 
 
 @pytest.mark.parametrize("current", [0.0, 1.0, 2.0])
@@ -45,7 +45,7 @@ def test_force_falls_as_the_gap_widens(current):
         valve.damper_force(GEO.replace(gap_m=g), current, 0.5, fluid=FLUID).total_n
         for g in (0.0008, 0.001, 0.0012, 0.0014)
     ]
-    assert all(b < a for a, b in zip(forces, forces[1:]))
+    assert all(b < a for a, b in zip(forces, forces[1:], strict=False))
 
 
 def test_force_is_odd_in_velocity_and_zero_at_rest():

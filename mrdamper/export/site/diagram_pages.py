@@ -35,7 +35,7 @@ def _svgs(views: Views, diagrams: Path, renderer: render.Renderer | None) -> dic
     workers = max(1, min(MAX_RENDERERS, os.cpu_count() or 1))
     with ThreadPoolExecutor(max_workers=workers) as pool:
         outputs = pool.map(lambda text: render.render(text, "svg", using=renderer).output, [t for _, t in pending])
-        found |= dict(zip((key for key, _ in pending), outputs))
+        found |= dict(zip((key for key, _ in pending), outputs, strict=True))
     return found
 
 

@@ -55,6 +55,7 @@ from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import _checks
 from mrdamper.solvers.fem.materials import Reluctivity
 from mrdamper.solvers.fem.mesh import RegionMesh
+from mrdamper.solvers.fem.probes import probes_of
 
 NEWTON_TOLERANCE = 1e-8  # relative residual ||R|| / ||F||
 MAX_NEWTON_ITERATIONS = 40
@@ -259,28 +260,7 @@ class FieldSolution:
         return -grad[1], grad[0] + value / np.ravel(r_m)
 
     def _at_points(self, r_m: np.ndarray, z_m: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        # skfem's probes() searches candidate elements by brute force; the tensor grid finds them
-        # directly, and its elements are rectangles, so the map from the reference square is
-        # affine and is inverted exactly (skfem's invF iterates Newton on the bilinear map)
-        points = np.vstack((np.ravel(r_m), np.ravel(z_m))).astype(float)
-        cells = self.region_mesh.find_elements(points[0], points[1])
-        mesh, elem = self.basis.mesh, self.basis.elem
-        corners = mesh.p[:, mesh.t[:, cells]]  # (r/z, vertex, point)
-        origin, along_x, along_y = corners[:, 0], corners[:, 1] - corners[:, 0], corners[:, 3] - corners[:, 0]
-        det = along_x[0] * along_y[1] - along_x[1] * along_y[0]
-        offset = points - origin
-        local = np.vstack(((offset[0] * along_y[1] - offset[1] * along_y[0]) / det,
-                           (along_x[0] * offset[1] - along_x[1] * offset[0]) / det))
-        # d(local)/d(r, z): rows the local coordinates, columns r and z
-        inverse = ((along_y[1] / det, -along_y[0] / det), (-along_x[1] / det, along_x[0] / det))
-        value, grad = np.zeros(points.shape[1]), np.zeros_like(points)
-        for k in range(self.basis.Nbfun):
-            phi, dphi = elem.lbasis(local, k)
-            coefficient = self.potential[self.basis.element_dofs[k, cells]]
-            value += coefficient * phi
-            grad[0] += coefficient * (inverse[0][0] * dphi[0] + inverse[1][0] * dphi[1])
-            grad[1] += coefficient * (inverse[0][1] * dphi[0] + inverse[1][1] * dphi[1])
-        return value, grad
+        return probes_of(self.region_mesh, self.basis).get(self.region_mesh, r_m, z_m).at(self.potential)
 
 
 def _material_groups(materials: tuple[Reluctivity, ...], element_region: np.ndarray

@@ -96,5 +96,5 @@ def test_the_tabulated_curve_is_the_material_own_curve(material):
     assert nu == pytest.approx(exact, rel=1e-4)
     step = 1e-6 * b
     slope = np.array([(material.field_from_flux_density(x + d) - material.field_from_flux_density(x - d)) / (2 * d)
-                      for x, d in zip(b, step)])
+                      for x, d in zip(b, step, strict=True)])
     assert nu + kappa * b**2 == pytest.approx(slope, rel=2e-3)  # dH/dB, what Newton's Jacobian uses
