@@ -2,9 +2,10 @@
 #
 # Every distribution is centred on the variant's own value (optimized, thesis, robust, ...); the
 # spreads below are what manufacturing, the fluid supplier and the vehicle give. A +/- tolerance
-# is read as +/- 3 sigma (a capable process, Cp = 1). The band widths are those of the optimized
-# design's sizes (piston diameter 64 mm, bore 67.7 mm, core diameter 43 mm, L 14 mm, t 6.2 mm);
-# another design in another size range of the tables would take that range's figures.
+# is read as +/- 3 sigma (a capable process, Cp = 1). The band widths are those of the size ranges
+# of the optimized design (piston diameter 58.7 mm, bore 62.2 mm, core diameter 49.8 mm, L 15.9 mm,
+# t 8.9 mm) and of the robust one (59.3, 62.6, 51.1, 14.2 and 9.1 mm; tests/robust check both);
+# a design in another size range of the tables (the thesis's 42 mm piston) takes that range's figures.
 study: default
 doc: machining tolerances on R, Rc, L, g and t, MRF-132DG batch spread, sprung mass +/-10 %, coil heating
 plan:
@@ -16,7 +17,7 @@ inputs:
   # --- machining (ISO 286 for the fit that makes the valve gap, ISO 2768-1 class m elsewhere) ---
   MRDamper.Geometry.Piston.radius:
     distribution: normal
-    # piston diameter 64 mm turned to f7: IT7 (50-80 mm) = 30 um wide -> +/-15 um on the
+    # piston diameter 58.7 mm turned to f7: IT7 (50-80 mm) = 30 um wide -> +/-15 um on the
     # diameter, +/-7.5 um on the radius
     tolerance: 7.5 um
     source: "ISO 286-1:2010 Table 1, IT7 for 50-80 mm = 30 um (piston f7)"
@@ -28,17 +29,17 @@ inputs:
     source: "ISO 286-1:2010 Table 1, IT8 = 46 um, IT7 = 30 um for 50-80 mm (H8 honed tube, f7 piston)"
   MRDamper.Geometry.Piston.core_radius:
     distribution: normal
-    # core diameter 43 mm, ISO 2768-m 30-120 mm: +/-0.3 mm on the diameter, +/-0.15 mm on Rc
+    # core diameter 49.8 mm, ISO 2768-m 30-120 mm: +/-0.3 mm on the diameter, +/-0.15 mm on Rc
     tolerance: 0.15 mm
     source: "ISO 2768-1:1989 class m, linear 30-120 mm: +/-0.3 mm (core diameter)"
   MRDamper.Geometry.Piston.pole_length:
     distribution: normal
     tolerance: 0.2 mm
-    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm"
+    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (pole length)"
   MRDamper.Geometry.Cylinder.thickness:
     distribution: normal
     tolerance: 0.2 mm
-    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (wall 6.2 mm)"
+    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (wall 8.9 mm)"
   # --- MR fluid: batch-to-batch spread of LORD MRF-132DG (the datasheet's limits truncate) ---
   MRDamper.Fluid.viscosity:
     distribution: truncated-normal

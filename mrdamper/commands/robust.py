@@ -14,12 +14,14 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
     add_project_arguments(parser)
     parser.add_argument("--study", type=Path, default=None,
                         help="robustness study YAML (default: <project>/robustness/default.yaml)")
-    parser.add_argument("--samples", type=int, default=None, help="model evaluations (default: the study's plan)")
+    parser.add_argument("--samples", type=int, default=None,
+                        help="model evaluations (default: the study's plan); a sobol plan uses N (d + 2) of "
+                        "them for d inputs, N the largest power of two that fits")
     parser.add_argument("--seed", type=int, default=None, help="seed of the sampling plan (default: the study's)")
     parser.add_argument("--plan", default=None, choices=("monte-carlo", "latin-hypercube", "sobol"),
                         help="sampling method (default: the study's; sobol gives Sobol' indices)")
     parser.add_argument("--scheduler", default=None,
-                        help="'serial' (this process, no Dask), or a Dask scheduler address such as "
+                        help="'serial' (this process, no Dask cluster), or a Dask scheduler address such as "
                         "tcp://host:8786 (default: a local Dask cluster of worker processes)")
     parser.add_argument("--workers", type=int, default=None,
                         help="worker processes of the local cluster (default: one per core; not with --scheduler)")
@@ -34,8 +36,11 @@ def _line(r: dict[str, Any]) -> str:
     from mrdamper.export.robust_report import describe_driver  # noqa: PLC0415 - after the study
 
     drives = describe_driver(r["sensitivity"])
+    own = r["own_criterion"]  # a parent can fail through a child while its own criterion holds
+    apart = (f"; own criterion alone P {own['p_pass']:.4f}" if own is not None and own["passes"] != r["passes"]
+             else "")
     return (f"{r['id']:<16} {r['nominal']['status']:<12} {r['p_pass']:8.4f} [{lo:.4f}, {hi:.4f}]  "
-            f"{target:<16} {drives}")
+            f"{target:<16} {drives}{apart}")
 
 
 def _plural(count: int, word: str) -> str:
@@ -70,14 +75,16 @@ def _run(args: argparse.Namespace) -> int:
     from mrdamper.atomic import check_replaceable  # noqa: PLC0415
     from mrdamper.export.robust_report import REPORT_FOLDER, render_json, write_report  # noqa: PLC0415
     from mrdamper.robust import summary  # noqa: PLC0415
+    from mrdamper.robust.executors import SERIAL  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
     from mrdamper.verify.run import cache_folder, judged_run  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
     if args.workers is not None and args.scheduler is not None:
-        raise LoadError("--workers sizes the local cluster; with --scheduler the cluster's own workers run the "
-                        "study (start them with dask worker --nworkers N)")
+        where = ("--scheduler serial runs every batch in this process" if args.scheduler == SERIAL else
+                 "with --scheduler the cluster's own workers run the study (start them with dask worker --nworkers N)")
+        raise LoadError(f"--workers sizes the local cluster; {where}")
     check_replaceable(args.out, REPORT_FOLDER)  # before the study, not after it
 
     def progress(done: int, total: int) -> None:
@@ -102,8 +109,8 @@ def _run(args: argparse.Namespace) -> int:
     print(f"{_plan_words(data['plan'])} of {len(data['requirements'])} requirements on {result.where} in "
           f"{result.seconds:.1f} s; reports in {args.out}")
     for row in failed:
-        short = (f"; no {row['samples']} samples can show it, all passing: it needs at least {row['samples_needed']}"
-                 if row["samples"] < row["samples_needed"] else "")
+        short = (f"; even all {row['samples']} samples passing could not show it: that takes at least "
+                 f"{row['samples_needed']}" if row["samples"] < row["samples_needed"] else "")
         print(f"target: {row['id']} P(PASS) {row['p_pass']:.4f}, 95 % lower bound {row['interval'][0]:.4f} "
               f"< {row['target']:g} ({row['target_status']}{short})")
     return 1 if failed else 0

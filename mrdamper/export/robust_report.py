@@ -182,7 +182,8 @@ def _requirement_row(r: dict[str, Any]) -> str:
             f'<td class="num">[{format_number(lo)}, {format_number(hi)}]</td>{_num(r["target"])}'
             f'<td>{_tag(r["target_status"], TARGET_COLOURS)}</td>'
             f'<td>{escape(criterion_label(r))}</td>{_num(value.get("p05"))}{_num(value.get("p50"))}'
-            f'{_num(value.get("p95"))}{_num(margin.get("p05"))}<td>{escape(r["unit"])}</td>'
+            f'{_num(value.get("p95"))}{_num(margin.get("p05"))}{_num(margin.get("p50"))}{_num(margin.get("p95"))}'
+            f'<td>{escape(r["unit"])}</td>'
             f'<td class="num">{r["errors"]}</td><td>{drives}</td></tr>')
 
 
@@ -205,8 +206,12 @@ def _inputs_table(data: dict[str, Any]) -> list[str]:
     return out
 
 
-def _details(r: dict[str, Any]) -> str:
-    parts = [f'<h3 id="{escape(r["id"])}">{escape(r["id"])}</h3><p>{escape(r["text"])}</p>']
+def _details(r: dict[str, Any], *, linked: bool) -> str:
+    """A requirement's section: its text, histogram, sensitivity and problems; ``linked`` when the
+    nominal verification's traceability.html lies beside (its row there is linked)."""
+    nominal = (f' <a href="traceability.html#{escape(r["id"])}">Its nominal verdict and evidence.</a>' if linked
+               else "")
+    parts = [f'<h3 id="{escape(r["id"])}">{escape(r["id"])}</h3><p>{escape(r["text"])}{nominal}</p>']
     infinite = [f"{n} at {sign}inf" for sign, n in (("-", r["infinite_values"]["negative"]),
                                                     ("+", r["infinite_values"]["positive"])) if n]
     if infinite:
@@ -269,10 +274,10 @@ def render_html(data: dict[str, Any], *, verification: bool = False) -> str:
         "<h2>P(PASS)</h2>",
         "<table><tr><th>id</th><th>name</th><th>level</th><th>nominal</th><th>P(PASS)</th><th>95 % interval</th>"
         "<th>target</th><th>target status</th><th>criterion</th><th>value p05</th><th>p50</th><th>p95</th>"
-        "<th>margin p05</th><th>unit</th><th>errors</th><th>driver</th></tr>",
+        "<th>margin p05</th><th>p50</th><th>p95</th><th>unit</th><th>errors</th><th>driver</th></tr>",
         *(_requirement_row(r) for r in data["requirements"]), "</table>",
         *_inputs_table(data), *_fallbacks(data),
-        "<h2>Requirements</h2>", *(_details(r) for r in data["requirements"]),
+        "<h2>Requirements</h2>", *(_details(r, linked=verification) for r in data["requirements"]),
     ]
     title = f"Robustness: {data['project']} ({data['variant']})"
     return (f"<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>{escape(title)}</title>"

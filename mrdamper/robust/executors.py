@@ -1,6 +1,6 @@
 """Where the batches run: in this process, on a local Dask cluster, or on a running Dask cluster.
 
-- ``serial``: every batch in this process, in order (no Dask import);
+- ``serial``: every batch in this process, in order (``distributed`` is not imported);
 - no address: a ``distributed.LocalCluster`` of worker processes (one thread each, one per core
   unless told), started for the study and closed after it;
 - ``tcp://host:8786``: a ``distributed.Client`` to a cluster started with Dask's own commands

@@ -19,10 +19,13 @@ model), constants, bindings (parameter: value path) and the requirements it veri
 
 from __future__ import annotations
 
+import difflib
+import functools
+import typing
 from pathlib import Path
 from typing import Any, TypeVar
 
-from pydantic import Field, ValidationError, field_validator
+from pydantic import BaseModel, Field, ValidationError, field_validator
 
 from mrdamper.errors import LoadError, MrdamperError, raise_all
 from mrdamper.sysml import criteria
@@ -85,16 +88,46 @@ class AnalysisDocument(Strict):
     analyses: list[AnalysisSpec]
 
 
-def _validation_errors(err: ValidationError, path: Path, lines: LineIndex) -> list[MrdamperError]:
+#: pydantic's error types whose message states a bound the value broke, not the value itself
+_BOUND_ERRORS = frozenset({"greater_than", "greater_than_equal", "less_than", "less_than_equal", "multiple_of",
+                           "too_short", "too_long", "string_too_short", "string_too_long"})
+
+
+@functools.cache
+def _known_keys(schema: type[BaseModel]) -> tuple[str, ...]:
+    """Every key (field name and alias) of ``schema`` and of the models its fields hold, at any
+    depth: the words an unknown key is compared with for a "did you mean"."""
+    found: set[str] = set()
+    pending: list[Any] = [schema]
+    seen: set[Any] = set()
+    while pending:
+        kind = pending.pop()
+        if kind in seen:
+            continue
+        seen.add(kind)
+        if isinstance(kind, type) and issubclass(kind, BaseModel):
+            for name, info in kind.model_fields.items():
+                found.update(k for k in (name, info.alias) if k)
+                pending.append(info.annotation)
+        else:
+            pending.extend(typing.get_args(kind))
+    return tuple(sorted(found))
+
+
+def _validation_errors(err: ValidationError, path: Path, lines: LineIndex,
+                       schema: type[BaseModel] | None = None) -> list[MrdamperError]:
     found: list[MrdamperError] = []
     for error in err.errors():
         loc = tuple(error["loc"])
         where = ".".join(str(p) for p in loc) or "document"
         message = error["msg"].removeprefix("Value error, ")
         if error["type"] == "extra_forbidden":
-            message = f"unknown key {loc[-1]!r}"
+            hint = difflib.get_close_matches(str(loc[-1]), _known_keys(schema), n=1, cutoff=0.75) if schema else []
+            message = f"unknown key {loc[-1]!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
         elif error["type"] == "missing":
             message = f"missing key {loc[-1]!r}"
+        elif error["type"] in _BOUND_ERRORS and isinstance(error.get("input"), int | float | str):
+            message = f"{message}, got {error['input']!r}"
         found.append(LoadError(f"{where}: {message}", file=path, line=lines.line_of(loc)))
     return found
 
@@ -107,7 +140,7 @@ def load_document(path: Path, schema: type[S]) -> tuple[S, LineIndex]:
     try:
         return schema.model_validate(data), lines
     except ValidationError as err:
-        raise_all(_validation_errors(err, path, lines))
+        raise_all(_validation_errors(err, path, lines, schema))
         raise  # unreachable: a ValidationError holds at least one error
 
 

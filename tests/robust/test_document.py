@@ -49,6 +49,10 @@ def _run(project: Path, out: Path, capsys: pytest.CaptureFixture) -> tuple[int, 
     ("  Part.x:\n    distribution: normal\n    tolerance: [7.5 um]\n    source: s\n", 6,
      "inputs.Part.x.tolerance: must be a number or a quantity such as '7.5 um', got ['7.5 um']"),
     ("  Part.x:\n    distribution: normal\n    sigma: 7.5 um +\n    source: s\n", 6, "unknown unit 'um +'\n"),
+    ("  Part.x:\n    distribution: uniform\n    relative_halfwidth: 5 %\n    source: s\n", 6,
+     "unknown key 'relative_halfwidth' (did you mean 'relative_half_width'?)\n"),
+    ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: -2\n    source: s\n", 7,
+     "inputs.Part.x.within: Input should be greater than 0, got -2\n"),
 ])
 def test_a_bad_input_exits_2_naming_its_file_and_line(linear_project: Path, tmp_path: Path, write_study,
                                                       capsys: pytest.CaptureFixture, inputs: str, line: int,
@@ -219,13 +223,14 @@ def test_a_file_of_control_characters_is_one_error_line(linear_project: Path, tm
     assert err.startswith(f"error: {path}: malformed YAML: unacceptable character #x0000") and err.count("\n") == 1, err
 
 
-@pytest.mark.parametrize("scheduler", ["serial", "tcp://127.0.0.1:9"])
+@pytest.mark.parametrize(("scheduler", "advice"), [("serial", "--scheduler serial runs every batch in this process"),
+                                                   ("tcp://127.0.0.1:9", "with --scheduler the cluster's own workers")])
 def test_workers_with_a_scheduler_is_refused_not_ignored(linear_project: Path, tmp_path: Path, scheduler: str,
-                                                         capsys: pytest.CaptureFixture) -> None:
+                                                         advice: str, capsys: pytest.CaptureFixture) -> None:
     code = main(["robust", "--project", str(linear_project), "--scheduler", scheduler, "--workers", "3",
                  "--out", str(tmp_path / "out")])
     assert code == 2
-    assert capsys.readouterr().err.startswith("error: --workers sizes the local cluster; with --scheduler")
+    assert capsys.readouterr().err.startswith(f"error: --workers sizes the local cluster; {advice}")
     assert not (tmp_path / "out").exists()
 
 

@@ -153,7 +153,7 @@ def test_an_edit_of_the_default_study_redesigns_the_robust_variant(tmp_path: Pat
 
 
 @pytest.mark.parametrize(("old", "new", "message"), [
-    ("    tolerance: 0.2 mm\n    source: \"ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm\"\n",
+    ("    tolerance: 0.2 mm\n    source: \"ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (pole length)\"\n",
      "    half_width: 0.2 mm\n    source: x\n", "Piston.pole_length: the robust design takes a normal or"),
     ("relative_tolerance: 17.9 %", "tolerance: 0.02 Pa*s", "Fluid.viscosity: the robust design needs one of "
      "relative_sigma, relative_tolerance"),
@@ -171,3 +171,33 @@ def test_a_study_the_robust_design_cannot_read_is_named(tmp_path: Path, old: str
     with pytest.raises(LoadError, match=message) as raised:
         study_tolerances(study)
     assert raised.value.file == str(study) or str(study) in str(raised.value)
+
+
+# the sizes each machining tolerance of the default study is for: ISO tables give a tolerance per
+# size range ("over a up to and including b"), which the source of each input names
+SIZES_OF = {
+    "MRDamper.Geometry.Piston.radius": {"piston diameter": lambda v: 2 * v["R"]},
+    "MRDamper.Geometry.Gap.thickness": {"bore": lambda v: 2 * (v["R"] + v["g"]),
+                                        "piston diameter": lambda v: 2 * v["R"]},
+    "MRDamper.Geometry.Piston.core_radius": {"core diameter": lambda v: 2 * v["Rc"]},
+    "MRDamper.Geometry.Piston.pole_length": {"pole length": lambda v: v["L"]},
+    "MRDamper.Geometry.Cylinder.thickness": {"wall": lambda v: v["t"]},
+}
+
+
+@pytest.mark.parametrize("variant", ["optimized", "robust"])
+def test_each_machining_tolerance_is_that_of_the_design_s_size_range(variant: str) -> None:
+    import re  # noqa: PLC0415
+
+    import yaml  # noqa: PLC0415
+
+    inputs = yaml.safe_load(STUDY.read_text())["inputs"]
+    model = load_project(variant=variant).model
+    mm = {name: 1e3 * model.element(path).default for name, path in (
+        ("R", "MRDamper.Geometry.Piston.radius"), ("g", "MRDamper.Geometry.Gap.thickness"),
+        ("Rc", "MRDamper.Geometry.Piston.core_radius"), ("L", "MRDamper.Geometry.Piston.pole_length"),
+        ("t", "MRDamper.Geometry.Cylinder.thickness"))}
+    for path, sizes in SIZES_OF.items():
+        low, high = map(float, re.search(r"(\d+)-(\d+) mm", inputs[path]["source"]).groups())
+        for what, size in sizes.items():
+            assert low < size(mm) <= high, f"{variant}: {what} {size(mm):.2f} mm is outside {path}'s {low:g}-{high:g}"

@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import re
 import shutil
 import sys
 from pathlib import Path
@@ -201,7 +202,7 @@ def test_the_command_says_when_too_few_samples_can_show_a_target(linear_project:
                  "--out", str(tmp_path / "out")])
     assert code == 1
     out = capsys.readouterr().out
-    assert "target: REQ-L-002" in out and "no 50 samples can show it, all passing: it needs at least 73" in out
+    assert "target: REQ-L-002" in out and "even all 50 samples passing could not show it: that takes at least 73" in out
     data = json.loads((tmp_path / "out" / "robustness.json").read_text())
     assert _row(data, "REQ-L-002")["samples_needed"] == 73 and _row(data, "REQ-L-000")["samples_needed"] is None
 
@@ -286,7 +287,11 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     assert verified <= fresh and {p.parts[0] for p in fresh} <= robust_report.REPORT_FOLDER.names
     for name in verified:
         assert (tmp_path / "fresh" / name).read_bytes() == (tmp_path / "verified" / name).read_bytes(), name
-    assert 'href="traceability.html"' in (tmp_path / "fresh" / "robustness.html").read_text()
+    page = (tmp_path / "fresh" / "robustness.html").read_text()
+    assert 'href="traceability.html"' in page
+    linked = re.findall(r'href="traceability.html#([^"]+)"', page)
+    matrix = (tmp_path / "fresh" / "traceability.html").read_text()
+    assert linked and sorted(linked) == sorted(re.findall(r'<tr id="([^"]+)"', matrix))  # one per requirement
 
 
 def test_a_value_the_study_does_not_move_is_one_visible_bar_beside_distant_thresholds() -> None:
@@ -321,3 +326,19 @@ def test_samples_whose_value_is_infinite_are_counted_in_the_quantiles_and_said(l
     written = _row(json.loads((tmp_path / "out" / "robustness.json").read_text()), "REQ-L-001")
     assert written["value_quantiles"]["p95"] is None and written["infinite_values"]["positive"] == above
     assert f"{above} at +inf" in (tmp_path / "out" / "robustness.html").read_text()
+
+
+def test_a_parent_that_fails_through_a_child_shows_its_own_criterion(linear_project: Path,
+                                                                      capsys: pytest.CaptureFixture) -> None:
+    path = linear_project / "requirements" / "reqs.yaml"
+    path.write_text(path.read_text().replace("    satisfied_by: [Part]\n  - id: REQ-L-001",
+                                             "    satisfied_by: [Part]\n    verified_by: [PAR-LINE]\n"
+                                             "    criterion: \"PAR-LINE.force <= 1000 N\"\n  - id: REQ-L-001", 1))
+    main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--samples", "200",
+          "--out", str(linear_project.parent / "out")])
+    rows = {line.split()[0]: line for line in capsys.readouterr().out.splitlines() if line.startswith("REQ-L-")}
+    data = json.loads((linear_project.parent / "out" / "robustness.json").read_text())
+    parent = next(r for r in data["requirements"] if r["id"] == "REQ-L-000")
+    assert parent["own_criterion"]["passes"] == 200 > parent["passes"]  # its children fail some samples
+    assert rows["REQ-L-000"].endswith("; own criterion alone P 1.0000")
+    assert "own criterion" not in rows["REQ-L-001"]  # a leaf's own criterion is its verdict
