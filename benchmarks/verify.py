@@ -29,6 +29,7 @@ from mrdamper import cli
 
 cli.limit_blas_threads()  # as the command line does, before numpy loads
 
+from mrdamper.sysml import disk_cache  # noqa: E402
 from mrdamper.verify import run  # noqa: E402
 from mrdamper.verify.project import builtin_project  # noqa: E402
 
@@ -95,7 +96,7 @@ def main() -> None:
         print(f"  engine overhead (cold): {cold.seconds:.2f} s wall / {solvers:.2f} s in solver calls = "
               f"{cold.seconds / solvers:.2f}")
         print("mrdamper verify from the command line (fresh process: imports, load, evaluation, reports)")
-        env = {**os.environ, run.CACHE_ENV: str(root / "cli-cache")}
+        env = {**os.environ, disk_cache.CACHE_ENV: str(root / "cli-cache")}
         print(f"  cold (empty cache)                 {_cli(project, root / 'out', env):6.2f} s")
         print(f"  warm (disk cache)                  {_cli(project, root / 'out', env):6.2f} s")
         print(f"mrdamper --help                      {_help_wall():6.2f} s")

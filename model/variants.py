@@ -14,19 +14,17 @@ physics it calls reruns it). The variants themselves are data: ``variants/*.yaml
 from __future__ import annotations
 
 import hashlib
-import os
 from collections.abc import Callable
 from pathlib import Path
 
 from mrdamper.solvers import optimization, robust_design, spring
 from mrdamper.solvers.design_limits import DesignLimits
-from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
+from mrdamper.sysml.disk_cache import EvaluationCache, project_cache_folder, source_digest
 
 from .design_tolerances import study_tolerances
 from .structure import GEOMETRY_PATHS
 
 ModelValue = Callable[[str, str], float]  # read(value path, unit): what a generator is given
-CACHE_ENV = "MRDAMPER_CACHE_DIR"  # as for verification; else .mrdamper-cache beside model/
 
 SOURCE = "computed by mrdamper.solvers.optimization.optimized_geometry (saturation-aware optimum)"
 
@@ -66,8 +64,7 @@ def design_limits(read: ModelValue) -> DesignLimits:
 
 
 def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) -> dict[str, float]:
-    folder = Path(os.environ.get(CACHE_ENV) or Path(__file__).resolve().parents[1] / ".mrdamper-cache")
-    cache = EvaluationCache(folder)
+    cache = EvaluationCache(project_cache_folder(Path(__file__).resolve().parents[1]))
     text = f"generator:{name}:{inputs!r}:" + source_digest([Path(optimization.__file__).resolve().parent])
     key = f"generator-{name}-" + hashlib.sha256(text.encode()).hexdigest()  # a file name of bounded length
     hit = cache.get(key)

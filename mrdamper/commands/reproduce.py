@@ -35,16 +35,17 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
         "--out",
         type=Path,
         default=None,
-        help="folder for reproduction-STUDY.md and its figures/ (default: this repository's docs/, whatever the "
-        "current folder)",
+        help="folder for reproduction-STUDY.md and its figures/ (default: the checkout's docs/, whatever the "
+        "current folder; ./docs where mrdamper is installed from a wheel)",
     )
     parser.add_argument("--json", action="store_true", help="print the written paths as JSON")
 
 
 def _run(args: argparse.Namespace) -> int:
-    from mrdamper.verify.project import builtin_project  # noqa: PLC0415 - light --help
+    from mrdamper.verify.project import builtin_project, is_shipped  # noqa: PLC0415 - light --help
 
-    out: Path = args.out if args.out is not None else builtin_project() / "docs"
+    root = builtin_project()
+    out: Path = args.out if args.out is not None else Path("docs") if is_shipped(root) else root / "docs"
     available = studies()
     names = sorted(available) if args.study == "all" else [args.study]
     for name in names:

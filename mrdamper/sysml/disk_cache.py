@@ -34,6 +34,29 @@ MAX_BYTES = 512 * 2**20  # the disk folder is pruned to this, least recently use
 DEPENDENCIES = ("numpy", "scipy", "numba", "control", "pint")  # their versions enter the code digest
 
 Entry = tuple[dict[str, float], dict[str, np.ndarray], dict[str, str]]  # outputs, series, measures
+CACHE_ENV = "MRDAMPER_CACHE_DIR"  # a cache folder for every project, in place of each one's own
+CACHE_FOLDER = ".mrdamper-cache"  # in the project root, unless CACHE_ENV names another
+SHIPPED_FOLDER = "_project"  # where a wheel carries the built-in project inside the package (setup.py)
+
+
+def shipped_project() -> Path:
+    """Where a wheel carries the built-in project: ``mrdamper/_project`` of the installed package
+    (a checkout has no such folder)."""
+    return Path(__file__).resolve().parents[1] / SHIPPED_FOLDER
+
+
+def project_cache_folder(root: Path) -> Path:
+    """The cache folder of the project at ``root``: ``$MRDAMPER_CACHE_DIR``, or ``<root>/.mrdamper-cache``;
+    for the built-in project a wheel carries (inside the installed package, no place to write),
+    the user's cache folder (``$XDG_CACHE_HOME`` or ``~/.cache``) ``/mrdamper/<version>``."""
+    named = os.environ.get(CACHE_ENV)
+    if named:
+        return Path(named)
+    if Path(root).resolve() == shipped_project():
+        from mrdamper import __version__  # noqa: PLC0415
+
+        return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "mrdamper" / __version__
+    return Path(root) / CACHE_FOLDER
 
 
 class ResultCache(Protocol):

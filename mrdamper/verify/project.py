@@ -20,6 +20,7 @@ import mrdamper
 from mrdamper.errors import LoadError, MrdamperError, raise_all
 from mrdamper.sysml.elements import AnalysisCase, Element, Requirement
 from mrdamper.sysml.assembly import assemble
+from mrdamper.sysml.disk_cache import shipped_project
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.sysml.rules import RULES, Finding, order_by_cause, validate
 from mrdamper.verify.documents import Located, load_analyses, load_requirements
@@ -54,8 +55,17 @@ class Project:
 
 
 def builtin_project() -> Path:
-    """This repository's MR damper project (the folder holding ``model/``)."""
-    return Path(mrdamper.__file__).resolve().parent.parent
+    """The built-in MR damper project: the checkout beside the package (a source or editable
+    install: the folder holding ``model/`` and ``requirements/``), else the copy a wheel carries
+    in the package (:func:`~mrdamper.sysml.disk_cache.shipped_project`, ``mrdamper/_project``)."""
+    checkout, shipped = Path(mrdamper.__file__).resolve().parent.parent, shipped_project()
+    return shipped if not (checkout / "requirements").is_dir() and shipped.is_dir() else checkout
+
+
+def is_shipped(root: Path) -> bool:
+    """Whether ``root`` is the built-in project a wheel carries inside the installed package (no
+    place to write caches or reports)."""
+    return Path(root).resolve() == shipped_project()
 
 
 def _import_model(root: Path) -> ModuleType:

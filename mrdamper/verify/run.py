@@ -2,20 +2,17 @@
 
 from __future__ import annotations
 
-import os
 import time
 from dataclasses import dataclass
 from pathlib import Path
 
 import mrdamper
 from mrdamper.progress import Progress
-from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
+from mrdamper.sysml.disk_cache import EvaluationCache, project_cache_folder, source_digest
 from mrdamper.sysml.evaluator import Evaluation, Evaluator
 from mrdamper.verify.project import Project, load_project
 from mrdamper.verify.verdicts import Status, Verdict, judge
 
-CACHE_FOLDER = ".mrdamper-cache"  # in the project root, unless MRDAMPER_CACHE_DIR names another
-CACHE_ENV = "MRDAMPER_CACHE_DIR"
 
 # One cache per folder and process: a node with the same function and inputs (a simulation
 # that does not depend on the design variant, say) is computed once however many runs ask for it.
@@ -61,9 +58,10 @@ def attach_evidence(project: Project, evaluation: Evaluation, verdicts: list[Ver
 
 
 def cache_folder(root: Path) -> Path:
-    """The evaluation cache folder of a project: ``$MRDAMPER_CACHE_DIR`` or ``<root>/.mrdamper-cache``."""
-    named = os.environ.get(CACHE_ENV)
-    return Path(named) if named else Path(root) / CACHE_FOLDER
+    """The evaluation cache folder of a project (:func:`~mrdamper.sysml.disk_cache.project_cache_folder`:
+    ``$MRDAMPER_CACHE_DIR``, ``<root>/.mrdamper-cache``, or for the built-in project a wheel
+    carries, the user's cache folder)."""
+    return project_cache_folder(root)
 
 
 def evaluation_cache(root: Path, cache: bool | Path) -> EvaluationCache:

@@ -14,6 +14,7 @@ from model.design_tolerances import study_tolerances
 from mrdamper.errors import LoadError, ParameterError
 from mrdamper.robust import document
 from mrdamper.robust.document import load_study
+from mrdamper.sysml import disk_cache
 from mrdamper.solvers import design_limits, optimization
 from mrdamper.solvers import robust_design as rd
 from mrdamper.verify.project import load_project
@@ -143,7 +144,7 @@ def test_an_edit_of_the_default_study_redesigns_the_robust_variant(tmp_path: Pat
     for folder in ("model", "requirements", "analyses", "robustness", "variants"):
         shutil.copytree(STUDY.parents[1] / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__"))
     monkeypatch.setattr(rd, "generated_geometry", design)
-    monkeypatch.setenv(variants.CACHE_ENV, str(tmp_path / "cache"))
+    monkeypatch.setenv(disk_cache.CACHE_ENV, str(tmp_path / "cache"))
     for gap in ("40 um", "40 um", "41 um"):
         (root / "robustness" / "default.yaml").write_text(STUDY.read_text().replace("tolerance: 13.7 um",
                                                                                     f"tolerance: {gap}"))

@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from mrdamper.sysml import disk_cache
 from mrdamper.sysml.disk_cache import EvaluationCache, source_digest
 from mrdamper.sysml.evaluator import Evaluation, Evaluator, NodeStatus
 from mrdamper.verify import run
@@ -94,10 +95,10 @@ def test_without_the_cache_every_node_is_computed(springmass: Path, tmp_path: Pa
 def test_the_default_folder_is_in_the_project_or_where_the_environment_says(
     springmass: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch, new_process
 ) -> None:
-    monkeypatch.delenv(run.CACHE_ENV, raising=False)
+    monkeypatch.delenv(disk_cache.CACHE_ENV, raising=False)
     shutil.rmtree(springmass / ".mrdamper-cache", ignore_errors=True)  # in case the fixture was verified in place
     assert run.cache_folder(springmass) == springmass / ".mrdamper-cache"
-    monkeypatch.setenv(run.CACHE_ENV, str(tmp_path / "elsewhere"))
+    monkeypatch.setenv(disk_cache.CACHE_ENV, str(tmp_path / "elsewhere"))
     verify(springmass)
     assert len(list((tmp_path / "elsewhere").glob("*/*.npz"))) == 2
     assert not (springmass / ".mrdamper-cache").exists()

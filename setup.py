@@ -1,0 +1,37 @@
+"""The wheel carries the built-in project: pyproject.toml holds the metadata, this file one step.
+
+A checkout keeps the built-in MR damper project beside the package (model/, requirements/,
+analyses/, ...), which an editable install reads in place. A wheel holds packages only, so the
+build copies those folders into the package as ``mrdamper/_project``, where
+:func:`mrdamper.verify.project.builtin_project` finds them when no checkout lies beside.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from setuptools import setup
+from setuptools.command.build_py import build_py
+
+#: The folders of the built-in project, as they lie beside the package in a checkout.
+PROJECT_FOLDERS = ("model", "requirements", "analyses", "variants", "robustness", "reports")
+#: Where a wheel holds them, inside the package (mrdamper.verify.project.SHIPPED_PROJECT).
+SHIPPED = Path("mrdamper") / "_project"
+
+
+class BuildWithProject(build_py):
+    """build_py that also copies the built-in project into the package it builds."""
+
+    def run(self) -> None:
+        super().run()
+        if getattr(self, "editable_mode", False):  # an editable install reads the checkout itself
+            return
+        for folder in PROJECT_FOLDERS:
+            for source in sorted(Path(folder).rglob("*")):
+                if source.is_file() and not any(p.startswith(".") or p == "__pycache__" for p in source.parts):
+                    target = Path(self.build_lib) / SHIPPED / source
+                    self.mkpath(str(target.parent))
+                    self.copy_file(str(source), str(target))
+
+
+setup(cmdclass={"build_py": BuildWithProject})
