@@ -42,7 +42,8 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def _run(args: argparse.Namespace) -> int:
-    from mrdamper.verify.project import builtin_project, is_shipped  # noqa: PLC0415 - light --help
+    from mrdamper.sysml.disk_cache import is_shipped  # noqa: PLC0415 - light --help
+    from mrdamper.verify.project import builtin_project  # noqa: PLC0415
 
     root = builtin_project()
     out: Path = args.out if args.out is not None else Path("docs") if is_shipped(root) else root / "docs"

@@ -40,6 +40,14 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.fail_on == "regression" and args.baseline is None:
         raise UsageError("--fail-on regression needs --baseline: a regression is judged against one")
+    if args.update_baseline:
+        from mrdamper.sysml.disk_cache import is_shipped  # noqa: PLC0415
+        from mrdamper.verify.project import builtin_project  # noqa: PLC0415
+
+        if is_shipped(args.project if args.project is not None else builtin_project()):
+            raise UsageError("--update-baseline writes the project's reports/, and the built-in project of this "
+                             "installation lies inside the installed package; verify a checkout or your own project "
+                             "(--project DIR)")
     baseline = load_baseline(args.baseline) if args.baseline else None
     check_replaceable(args.out, REPORT_FOLDER)  # before the run, not after it
     run = verify(args.project, args.variant, cache=not args.no_cache, progress=not args.json)

@@ -38,8 +38,8 @@ process on 2026-12-25 (2.7-3.4 ms a sample), landing in whichever block happened
 (benchmarks/robust.py once showed the coil-current block at 21 ms a sample instead of 3).
 :func:`freeze_long_lived` collects once and moves what survives to the permanent generation
 (``gc.freeze``): the same 128 samples then spent 11-13 ms in full collections in all. Objects
-frozen are still freed when their last reference goes; only a cycle among them that later
-becomes garbage is never collected (a prepared study stays until the process ends anyway).
+frozen are still freed when their last reference goes; a cycle among them that becomes garbage
+waits for the next freeze, which unfreezes and collects first (a worker preparing another study).
 """
 
 from __future__ import annotations
@@ -87,8 +87,11 @@ def keep_freed_memory() -> bool:
 def freeze_long_lived() -> int:
     """Collect cyclic garbage once and move every object that survives out of the collector's
     generations (``gc.freeze``), for a process that has just prepared a study: the full
-    collections of its batches then walk only the objects made since. Returns the number of
-    objects now frozen."""
+    collections of its batches then walk only the objects made since. What an earlier freeze
+    kept is unfrozen first, so that a study the process no longer holds (the preparations are
+    cached four at a time) is collected, not kept for good. Returns the number of objects now
+    frozen."""
+    gc.unfreeze()
     gc.collect()
     gc.freeze()
     return gc.get_freeze_count()

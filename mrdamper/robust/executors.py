@@ -217,7 +217,7 @@ def evaluate_on_worker(task: BatchTask, expected: str | None = None) -> BatchRes
     keep_freed_memory()
     if numba.get_num_threads() != 1:
         numba.set_num_threads(1)
-    if expected is not None and warm(task.root, task.variant, task.paths, task.held) != expected:
+    if expected is not None and _warm_frozen(task.root, task.variant, task.paths, task.held) != expected:
         raise ClusterError(f"this worker gives the nominal design other results than the command: {WORKER_NEEDS}")
     return evaluate_batch(task)
 
@@ -230,8 +230,21 @@ def prepare_worker(root: str | None, variant: str | None, paths: tuple[str, ...]
     (:func:`~mrdamper.robust.allocator.freeze_long_lived`): the function ``Client.run`` calls on
     every worker. Returns the fingerprint of its nominal results."""
     keep_freed_memory()
+    return _warm_frozen(root, variant, paths, held)
+
+
+_FROZEN: set[tuple[str | None, str | None, tuple[str, ...], tuple[str, ...]]] = set()
+
+
+def _warm_frozen(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...]) -> str:
+    """:func:`~mrdamper.robust.batch.warm`, then the first time this process prepares that study
+    (:func:`prepare_worker`, or the first task of a worker that joined or was restarted after
+    it), :func:`~mrdamper.robust.allocator.freeze_long_lived`."""
     found = warm(root, variant, paths, held)
-    freeze_long_lived()
+    key = (root, variant, paths, held)
+    if key not in _FROZEN:
+        _FROZEN.add(key)
+        freeze_long_lived()
     return found
 
 

@@ -45,6 +45,12 @@ def shipped_project() -> Path:
     return Path(__file__).resolve().parents[1] / SHIPPED_FOLDER
 
 
+def is_shipped(root: Path) -> bool:
+    """Whether ``root`` is the built-in project a wheel carries inside the installed package (no
+    place to write caches or reports)."""
+    return Path(root).resolve() == shipped_project()
+
+
 def project_cache_folder(root: Path) -> Path:
     """The cache folder of the project at ``root``: ``$MRDAMPER_CACHE_DIR``, or ``<root>/.mrdamper-cache``;
     for the built-in project a wheel carries (inside the installed package, no place to write),
@@ -52,7 +58,7 @@ def project_cache_folder(root: Path) -> Path:
     named = os.environ.get(CACHE_ENV)
     if named:
         return Path(named)
-    if Path(root).resolve() == shipped_project():
+    if is_shipped(root):
         from mrdamper import __version__  # noqa: PLC0415
 
         return Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "mrdamper" / __version__

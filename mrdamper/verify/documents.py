@@ -114,6 +114,16 @@ def _known_keys(schema: type[BaseModel]) -> tuple[str, ...]:
     return tuple(sorted(found))
 
 
+def _key_hint(key: str, schema: type[BaseModel] | None) -> str:
+    """' (did you mean ...?)' for an unknown key close to one the schema knows at some level, or
+    ' here (...)' for one it knows at another level (the keys are not told apart by level)."""
+    known = _known_keys(schema) if schema is not None else ()
+    if key in known:
+        return " here (it is a key at another level of the document)"
+    hint = difflib.get_close_matches(key, known, n=1, cutoff=0.75)
+    return f" (did you mean {hint[0]!r}?)" if hint else ""
+
+
 def _validation_errors(err: ValidationError, path: Path, lines: LineIndex,
                        schema: type[BaseModel] | None = None) -> list[MrdamperError]:
     found: list[MrdamperError] = []
@@ -122,8 +132,7 @@ def _validation_errors(err: ValidationError, path: Path, lines: LineIndex,
         where = ".".join(str(p) for p in loc) or "document"
         message = error["msg"].removeprefix("Value error, ")
         if error["type"] == "extra_forbidden":
-            hint = difflib.get_close_matches(str(loc[-1]), _known_keys(schema), n=1, cutoff=0.75) if schema else []
-            message = f"unknown key {loc[-1]!r}" + (f" (did you mean {hint[0]!r}?)" if hint else "")
+            message = f"unknown key {loc[-1]!r}{_key_hint(str(loc[-1]), schema)}"
         elif error["type"] == "missing":
             message = f"missing key {loc[-1]!r}"
         elif error["type"] in _BOUND_ERRORS and isinstance(error.get("input"), int | float | str):

@@ -55,17 +55,11 @@ class Project:
 
 
 def builtin_project() -> Path:
-    """The built-in MR damper project: the checkout beside the package (a source or editable
-    install: the folder holding ``model/`` and ``requirements/``), else the copy a wheel carries
-    in the package (:func:`~mrdamper.sysml.disk_cache.shipped_project`, ``mrdamper/_project``)."""
-    checkout, shipped = Path(mrdamper.__file__).resolve().parent.parent, shipped_project()
-    return shipped if not (checkout / "requirements").is_dir() and shipped.is_dir() else checkout
-
-
-def is_shipped(root: Path) -> bool:
-    """Whether ``root`` is the built-in project a wheel carries inside the installed package (no
-    place to write caches or reports)."""
-    return Path(root).resolve() == shipped_project()
+    """The built-in MR damper project: the copy a wheel carries in the package
+    (:func:`~mrdamper.sysml.disk_cache.shipped_project`, ``mrdamper/_project``) where there is
+    one, else the checkout beside the package (a source or editable install)."""
+    shipped = shipped_project()
+    return shipped if shipped.is_dir() else Path(mrdamper.__file__).resolve().parent.parent
 
 
 def _import_model(root: Path) -> ModuleType:

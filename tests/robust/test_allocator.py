@@ -160,8 +160,24 @@ def test_a_worker_makes_the_settings_before_its_nominal_evaluation_and_freezes_a
     monkeypatch.setattr(executors, "keep_freed_memory", lambda: calls.append("set") or True)
     monkeypatch.setattr(executors, "warm", lambda *args: calls.append("warm") or 43)
     monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
+    monkeypatch.setattr(executors, "_FROZEN", set())
     assert executors.prepare_worker(None, None, ("a.b",), ()) == 43
     assert calls == ["set", "warm", "freeze"]
+
+
+def test_a_worker_that_joins_later_freezes_at_its_first_task_only(monkeypatch: pytest.MonkeyPatch) -> None:
+    calls: list[str] = []
+    monkeypatch.setattr(executors, "warm", lambda *args: "digest")
+    monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
+    monkeypatch.setattr(executors, "evaluate_batch", lambda task: task)
+    monkeypatch.setattr(executors, "_FROZEN", set())
+    task = types.SimpleNamespace(root=None, variant=None, paths=("a.b",), held=())
+    for _ in range(3):
+        assert executors.evaluate_on_worker(task, "digest") is task  # type: ignore[arg-type]
+    assert calls == ["freeze"]
+    executors.prepare_worker(None, None, ("a.b",), ())  # the same study: already frozen
+    executors.prepare_worker(None, None, ("c.d",), ())  # another: frozen once more
+    assert calls == ["freeze", "freeze"]
 
 
 def test_a_serial_run_freezes_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
@@ -186,10 +202,18 @@ dead = weakref.ref(garbage)
 del garbage
 alive = [Node() for _ in range(50_000)]
 kept = weakref.ref(alive[0])
+study = Node()  # a prepared study: alive and cyclic when frozen, dropped later
+study.self = study
+evicted = weakref.ref(study)
 frozen = freeze_long_lived()
 result = {"frozen": frozen, "count": gc.get_freeze_count(), "collected": dead() is None}
 del alive
 result["freed"] = kept() is None
+del study
+gc.collect()
+result["kept_while_frozen"] = evicted() is not None
+freeze_long_lived()  # the next study's freeze
+result["evicted_collected"] = evicted() is None
 print(json.dumps(result))
 """
 
@@ -199,3 +223,4 @@ def test_the_freeze_collects_first_and_keeps_what_lives() -> None:
     result = json.loads(done.stdout)
     assert result["collected"] and result["freed"]
     assert result["frozen"] == result["count"] >= 50_000
+    assert result["kept_while_frozen"] and result["evicted_collected"]  # a later freeze does not keep it for good

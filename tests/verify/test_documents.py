@@ -35,6 +35,16 @@ def test_an_unknown_key_is_reported_with_its_line(tmp_path: Path):
     with pytest.raises(LoadError) as err:
         load_requirements(path)
     assert err.value.line == 5 and "critrion" in str(err.value) and str(path) in str(err.value)
+    assert "unknown key 'critrion' (did you mean 'criterion'?)" in str(err.value)
+
+
+def test_a_key_of_another_level_is_not_suggested_as_itself(tmp_path: Path):
+    path = tmp_path / "r.yaml"
+    path.write_text("level: system\ncriterion: 'A.b > 1'\nrequirements:\n  - id: R-1\n    text: t\n")
+    with pytest.raises(LoadError) as err:
+        load_requirements(path)
+    assert err.value.line == 2
+    assert "unknown key 'criterion' here (it is a key at another level of the document)" in str(err.value)
 
 
 def test_an_analysis_document_loads_constants_and_bindings(tmp_path: Path):
