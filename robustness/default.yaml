@@ -39,7 +39,7 @@ inputs:
   MRDamper.Geometry.Cylinder.thickness:
     distribution: normal
     tolerance: 0.2 mm
-    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (wall 8.9 mm)"
+    source: "ISO 2768-1:1989 class m, linear 6-30 mm: +/-0.2 mm (cylinder wall)"
   # --- MR fluid: batch-to-batch spread of LORD MRF-132DG (the datasheet's limits truncate) ---
   MRDamper.Fluid.viscosity:
     distribution: truncated-normal
