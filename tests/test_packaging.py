@@ -89,6 +89,7 @@ def test_a_rebuild_drops_what_the_checkout_dropped_and_a_missing_folder_stops_it
 def test_an_installed_wheel_finds_its_project_and_caches_outside_the_package(built: Path, tmp_path: Path) -> None:
     env = {k: v for k, v in os.environ.items() if k not in ("MRDAMPER_CACHE_DIR", "PYTHONPATH")}
     env |= {"PYTHONPATH": str(built), "XDG_CACHE_HOME": str(tmp_path / "xdg")}
+    (built / "requirements").mkdir(exist_ok=True)  # a 'requirements' package beside, as requirements-parser installs
     done = subprocess.run([sys.executable, "-c", PROBE], cwd=tmp_path, env=env, capture_output=True, text=True,
                           timeout=300, check=True)
     found = json.loads(done.stdout)
@@ -104,3 +105,7 @@ def test_an_installed_wheel_finds_its_project_and_caches_outside_the_package(bui
 
 def test_a_checkout_reads_its_own_folders() -> None:
     assert builtin_project() == ROOT
+
+
+def test_the_wheel_installs_one_top_level_package(built: Path) -> None:
+    assert sorted(p.name for p in built.iterdir() if p.name != "requirements") == ["mrdamper"]

@@ -49,6 +49,7 @@ import logging
 import os
 import signal
 import socket
+import threading
 import urllib.parse
 import uuid
 from collections.abc import Callable, Iterator, Sequence
@@ -57,7 +58,7 @@ from typing import Any
 from mrdamper.atomic import handler_during, signals_deferred
 from mrdamper.errors import MrdamperError
 from mrdamper.robust.allocator import freeze_long_lived, keep_freed_memory
-from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, fingerprint, nominal, warm
+from mrdamper.robust.batch import BatchResult, BatchTask, evaluate_batch, fingerprint, nominal, prepared, warm
 
 SERIAL = "serial"
 #: Reruns of a task that raised (a worker that died is rescheduled by Dask whatever this says).
@@ -233,18 +234,20 @@ def prepare_worker(root: str | None, variant: str | None, paths: tuple[str, ...]
     return _warm_frozen(root, variant, paths, held)
 
 
-_FROZEN: set[tuple[str | None, str | None, tuple[str, ...], tuple[str, ...]]] = set()
+_PREPARING = threading.Lock()
 
 
 def _warm_frozen(root: str | None, variant: str | None, paths: tuple[str, ...], held: tuple[str, ...]) -> str:
-    """:func:`~mrdamper.robust.batch.warm`, then the first time this process prepares that study
-    (:func:`prepare_worker`, or the first task of a worker that joined or was restarted after
-    it), :func:`~mrdamper.robust.allocator.freeze_long_lived`."""
-    found = warm(root, variant, paths, held)
-    key = (root, variant, paths, held)
-    if key not in _FROZEN:
-        _FROZEN.add(key)
-        freeze_long_lived()
+    """:func:`~mrdamper.robust.batch.warm`, and :func:`~mrdamper.robust.allocator.freeze_long_lived`
+    whenever that prepared the study afresh (:func:`prepare_worker`, the first task of a worker
+    that joined or was restarted later, a study prepared again after the cache let it go). One
+    thread at a time: the task threads of a worker that joins late would otherwise each build
+    the study, and a freeze would keep the copies the cache then drops."""
+    with _PREPARING:
+        built = prepared.cache_info().misses
+        found = warm(root, variant, paths, held)
+        if prepared.cache_info().misses != built:
+            freeze_long_lived()
     return found
 
 

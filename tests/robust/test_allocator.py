@@ -3,12 +3,14 @@
 from __future__ import annotations
 
 import ctypes
+import functools
 import json
 import os
 import platform
 import subprocess
 import sys
 import threading
+import time
 import types
 from collections.abc import Iterator
 
@@ -154,30 +156,51 @@ def test_every_task_and_a_serial_run_make_the_settings(monkeypatch: pytest.Monke
     assert calls == ["set", "set"]
 
 
-def test_a_worker_makes_the_settings_before_its_nominal_evaluation_and_freezes_after(
-        monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.fixture
+def fake_preparation(monkeypatch: pytest.MonkeyPatch) -> types.SimpleNamespace:
+    """executors' warm() over a one-study cache (so that a second study evicts the first), each
+    build taking 0.2 s; ``calls`` records the allocator's settings, builds and freezes."""
     calls: list[str] = []
+
+    @functools.lru_cache(maxsize=1)
+    def prepared(root: object, variant: object, paths: tuple[str, ...], held: tuple[str, ...] = ()) -> object:
+        calls.append("build")
+        time.sleep(0.2)
+        return object()
+
+    monkeypatch.setattr(executors, "prepared", prepared)
+    monkeypatch.setattr(executors, "warm", lambda *args: prepared(*args) and "digest")
     monkeypatch.setattr(executors, "keep_freed_memory", lambda: calls.append("set") or True)
-    monkeypatch.setattr(executors, "warm", lambda *args: calls.append("warm") or 43)
-    monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
-    monkeypatch.setattr(executors, "_FROZEN", set())
-    assert executors.prepare_worker(None, None, ("a.b",), ()) == 43
-    assert calls == ["set", "warm", "freeze"]
-
-
-def test_a_worker_that_joins_later_freezes_at_its_first_task_only(monkeypatch: pytest.MonkeyPatch) -> None:
-    calls: list[str] = []
-    monkeypatch.setattr(executors, "warm", lambda *args: "digest")
     monkeypatch.setattr(executors, "freeze_long_lived", lambda: calls.append("freeze") or 1)
     monkeypatch.setattr(executors, "evaluate_batch", lambda task: task)
-    monkeypatch.setattr(executors, "_FROZEN", set())
-    task = types.SimpleNamespace(root=None, variant=None, paths=("a.b",), held=())
-    for _ in range(3):
-        assert executors.evaluate_on_worker(task, "digest") is task  # type: ignore[arg-type]
-    assert calls == ["freeze"]
-    executors.prepare_worker(None, None, ("a.b",), ())  # the same study: already frozen
-    executors.prepare_worker(None, None, ("c.d",), ())  # another: frozen once more
-    assert calls == ["freeze", "freeze"]
+    return types.SimpleNamespace(calls=calls, task=lambda paths: types.SimpleNamespace(
+        root=None, variant=None, paths=paths, held=()))
+
+
+def test_a_worker_makes_the_settings_before_its_nominal_evaluation_and_freezes_after(
+        fake_preparation: types.SimpleNamespace) -> None:
+    assert executors.prepare_worker(None, None, ("a.b",), ()) == "digest"
+    assert fake_preparation.calls == ["set", "build", "freeze"]
+
+
+def test_a_worker_freezes_each_time_it_prepares_a_study_afresh(fake_preparation: types.SimpleNamespace) -> None:
+    calls, task = fake_preparation.calls, fake_preparation.task
+    for _ in range(3):  # a worker that joined later: its first task prepares and freezes
+        assert executors.evaluate_on_worker(task(("a.b",)), "digest").paths == ("a.b",)  # type: ignore[arg-type]
+    assert calls.count("build") == calls.count("freeze") == 1
+    executors.prepare_worker(None, None, ("c.d",), ())  # another study, which evicts the first
+    executors.evaluate_on_worker(task(("a.b",)), "digest")  # type: ignore[arg-type] # prepared again
+    assert calls.count("build") == calls.count("freeze") == 3
+
+
+def test_the_task_threads_of_a_late_worker_build_the_study_once(fake_preparation: types.SimpleNamespace) -> None:
+    threads = [threading.Thread(target=executors.evaluate_on_worker, args=(fake_preparation.task(("a.b",)), "digest"))
+               for _ in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert fake_preparation.calls.count("build") == fake_preparation.calls.count("freeze") == 1
 
 
 def test_a_serial_run_freezes_nothing(monkeypatch: pytest.MonkeyPatch) -> None:
