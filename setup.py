@@ -3,7 +3,7 @@
 A checkout keeps the built-in MR damper project beside the package (model/, requirements/,
 analyses/, ...), which an editable install reads in place. A wheel holds packages only, so the
 build copies those folders into the package as ``mrdamper/_project``, where
-:func:`mrdamper.verify.project.builtin_project` finds them when no checkout lies beside.
+:func:`mrdamper.verify.project.builtin_project` looks first (a checkout has no such folder).
 """
 
 from __future__ import annotations
