@@ -77,7 +77,8 @@ def _run(args: argparse.Namespace) -> int:
     from mrdamper.robust import summary  # noqa: PLC0415
     from mrdamper.robust.executors import SERIAL  # noqa: PLC0415
     from mrdamper.robust.study import run_study  # noqa: PLC0415
-    from mrdamper.verify.run import cache_folder, judged_run  # noqa: PLC0415
+    from mrdamper.sysml.disk_cache import project_cache_folder  # noqa: PLC0415
+    from mrdamper.verify.run import judged_run  # noqa: PLC0415
 
     if args.workers is not None and args.workers < 1:
         raise LoadError(f"--workers must be at least 1, got {args.workers}")
@@ -96,8 +97,8 @@ def _run(args: argparse.Namespace) -> int:
     data = summary.build(result)
     base = result.nominal  # the variant's nominal design, verified: its report set goes beside
     evaluated_s = sum(node.seconds for node in base.evaluation.nodes.values())
-    write_report(data, args.out, judged_run(base.project, base.evaluation, evaluated_s,
-                                            cache_folder(base.project.root)))  # renders kept as verify keeps them
+    renders = project_cache_folder(base.project.root)  # renders kept where verify keeps them
+    write_report(data, args.out, judged_run(base.project, base.evaluation, evaluated_s, renders))
     failed = summary.failed_targets(data)
     _warn(data)
     if args.json:

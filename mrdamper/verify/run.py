@@ -57,20 +57,14 @@ def attach_evidence(project: Project, evaluation: Evaluation, verdicts: list[Ver
         verdict.evidence = sorted(evidence_path(p) for p in producers & plotted)
 
 
-def cache_folder(root: Path) -> Path:
-    """The evaluation cache folder of a project (:func:`~mrdamper.sysml.disk_cache.project_cache_folder`:
-    ``$MRDAMPER_CACHE_DIR``, ``<root>/.mrdamper-cache``, or for the built-in project a wheel
-    carries, the user's cache folder)."""
-    return project_cache_folder(root)
-
-
 def evaluation_cache(root: Path, cache: bool | Path) -> EvaluationCache:
-    """The cache a run uses: ``True`` the project's folder (:func:`cache_folder`), a path that
-    folder, ``False`` a fresh in-memory cache (every node is computed). One per folder and
-    process, so runs in one process share results in memory too."""
+    """The cache a run uses: ``True`` the project's folder
+    (:func:`~mrdamper.sysml.disk_cache.project_cache_folder`), a path that folder, ``False`` a fresh
+    in-memory cache (every node is computed). One per folder and process, so runs in one process
+    share results in memory too."""
     if cache is False:
         return EvaluationCache()
-    folder = (cache_folder(root) if cache is True else Path(cache)).resolve()
+    folder = (project_cache_folder(root) if cache is True else Path(cache)).resolve()
     if folder not in _CACHES:
         _CACHES[folder] = EvaluationCache(folder)
     return _CACHES[folder]

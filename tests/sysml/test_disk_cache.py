@@ -97,7 +97,7 @@ def test_the_default_folder_is_in_the_project_or_where_the_environment_says(
 ) -> None:
     monkeypatch.delenv(disk_cache.CACHE_ENV, raising=False)
     shutil.rmtree(springmass / ".mrdamper-cache", ignore_errors=True)  # in case the fixture was verified in place
-    assert run.cache_folder(springmass) == springmass / ".mrdamper-cache"
+    assert disk_cache.project_cache_folder(springmass) == springmass / ".mrdamper-cache"
     monkeypatch.setenv(disk_cache.CACHE_ENV, str(tmp_path / "elsewhere"))
     verify(springmass)
     assert len(list((tmp_path / "elsewhere").glob("*/*.npz"))) == 2
