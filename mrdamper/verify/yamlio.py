@@ -84,6 +84,16 @@ def _one_line(text: str) -> str:
     return " ".join(text.split())
 
 
+def _context(err: yaml.MarkedYAMLError) -> str:
+    """Where the construct PyYAML was reading began, when that is on another line than the problem
+    (an unclosed ``[`` is found where the next key starts): " (while parsing a flow sequence
+    opened at line 2, column 4)", else ""."""
+    start, found = err.context_mark, err.problem_mark
+    if not err.problem or not err.context or start is None or (found is not None and found.line == start.line):
+        return ""
+    return f" ({_one_line(err.context)} opened at line {start.line + 1}, column {start.column + 1})"
+
+
 def load_yaml(path: Path) -> tuple[Any, LineIndex]:
     """Parse a YAML file; :class:`LoadError` with file and line on any syntax problem."""
     try:
@@ -99,7 +109,7 @@ def load_yaml(path: Path) -> tuple[Any, LineIndex]:
     except yaml.MarkedYAMLError as err:
         mark = err.problem_mark or err.context_mark
         line = mark.line + 1 if mark is not None else None
-        problem = _one_line(err.problem or err.context or "invalid YAML")
+        problem = _one_line(err.problem or err.context or "invalid YAML") + _context(err)
         raise LoadError(f"malformed YAML: {problem}", file=path, line=line) from None
     except yaml.YAMLError as err:  # a ReaderError (a control character) says where on a second line
         raise LoadError(f"malformed YAML: {_one_line(str(err))}", file=path) from None
