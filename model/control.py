@@ -50,8 +50,8 @@ CLOSED_LOOP_INPUTS = {"road": block_input("road"), "damper": block_input("damper
                       "kp": "N/m", "ki": "N/(m*s)", "kd": "N*s/m", "max_force": "N", **SETTING_INPUTS,
                       **CAR_INPUTS}
 # the designed PID and the designed damper's on-state force, promoted into every closed-loop case
-CLOSED_LOOP_DEFAULTS = {**CAR_BINDINGS, **SETTING_BINDINGS, "damper": MR_DAMPER, "kp": "PAR-PID-DESIGN.kp", "ki": "PAR-PID-DESIGN.ki",
-                        "kd": "PAR-PID-DESIGN.kd", "max_force": "PAR-FORCE-SAT-ON.force"}
+CLOSED_LOOP_DEFAULTS = {**CAR_BINDINGS, **SETTING_BINDINGS, "damper": MR_DAMPER, "kp": "PAR-PID-DESIGN.kp",
+                        "ki": "PAR-PID-DESIGN.ki", "kd": "PAR-PID-DESIGN.kd", "max_force": "PAR-FORCE-SAT-ON.force"}
 
 
 CLOSED_LOOP_OUTPUTS = {"overshoot_pct": "percent", "peak_ratio_pct": "percent", "rms_accel": "m/s^2",
@@ -249,7 +249,8 @@ def _skyhook_band(sprung_mass: float, spring_stiffness: float) -> dict[str, floa
 
 
 def constraints() -> list[ConstraintBlock]:
-    """The PID design, the closed-loop cases and the realizable controller against the uncontrolled suspension (thesis chapters 5-6)."""
+    """The PID design, the closed-loop cases and the realizable controller against the uncontrolled suspension
+    (thesis chapters 5-6)."""
     return [
         constraint("PidDesign", _pid_design, name="PID design on the linearized plant",
                    inputs={"force_limit": "N", "settling_limit": "s", "damper": block_input("damper"),
@@ -277,7 +278,8 @@ def constraints() -> list[ConstraintBlock]:
                    requires=("dt < duration",),
                    equation="gain = 100 (1 - J_controlled / J_uncontrolled), J = ISO 2631-1 Wk RMS of the body "
                             "acceleration or RMS dynamic tire load kt (zu - r); resonance share: the uncontrolled "
-                            "Wk-weighted body acceleration's power below sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi"),
+                            "Wk-weighted body acceleration's power below sqrt(2) f_body, "
+                            "f_body = sqrt(ks / ms) / 2 pi"),
         constraint("ClosedLoopStepResponse", _closed_loop, batch=_closed_loop_batch,
                    name="Closed-loop step response",
                    inputs=CLOSED_LOOP_INPUTS, outputs={**CLOSED_LOOP_OUTPUTS, "settling_time": "s"},

@@ -124,8 +124,8 @@ def _relative_difference(reference: float, value: float) -> dict[str, float]:
 
 def _analytical_demand(step_height: float, damper: dict[str, float | str], duration: float, dt: float,
                        **car: float) -> dict[str, float]:
-    force, time = linearize.linear_step_force(car_params(**car), bouc_wen_numbers(make_damper(damper)), step_m=step_height,
-                                              duration_s=duration, dt_s=dt)
+    force, time = linearize.linear_step_force(car_params(**car), bouc_wen_numbers(make_damper(damper)),
+                                              step_m=step_height, duration_s=duration, dt_s=dt)
     return {"peak_force": force, "peak_force_time": time}
 
 
@@ -136,10 +136,12 @@ def _tire_contact(sprung_mass: float, unsprung_mass: float, tire_stiffness: floa
 
 
 def constraints() -> list[ConstraintBlock]:
-    """The open-loop response cases, the improvements over a baseline, the analytical demand, the tire contact and the force agreement (thesis chapter 3, Tables 8.1-8.3)."""
+    """The open-loop response cases, the improvements over a baseline, the analytical demand, the tire contact
+    and the force agreement (thesis chapter 3, Tables 8.1-8.3)."""
     return [
         constraint("QuarterCarResponse", _response, batch=_response_batch, name="Open-loop quarter-car response",
-                   inputs={**SCENARIO, **CAR_INPUTS}, outputs=RESPONSE_OUTPUTS, defaults={**CAR_BINDINGS, "damper": MR_DAMPER},
+                   inputs={**SCENARIO, **CAR_INPUTS}, outputs=RESPONSE_OUTPUTS,
+                   defaults={**CAR_BINDINGS, "damper": MR_DAMPER},
                    requires=("dt < duration",),
                    equation="(2.1)-(2.8), (2.6) corrected; damper (2.10)-(2.16); metrics of chapter 3"),
         constraint("QuarterCarStepResponse", _step_response, batch=_step_response_batch, name="Open-loop step response",
@@ -153,7 +155,8 @@ def constraints() -> list[ConstraintBlock]:
         constraint("AnalyticalDemand", _analytical_demand, name="Linear (analytical) damper force demand",
                    inputs={"step_height": "m", "damper": block_input("damper"), **SIMULATION, **CAR_INPUTS},
                    outputs={"peak_force": "N", "peak_force_time": "s"},
-                   defaults={**CAR_BINDINGS, "step_height": "Road.Step.height", "damper": MR_DAMPER}, requires=("dt < duration",),
+                   defaults={**CAR_BINDINGS, "step_height": "Road.Step.height", "damper": MR_DAMPER},
+                   requires=("dt < duration",),
                    equation="exact response of the linearized Bouc-Wen quarter car to the step (Table 8.3)"),
         constraint("TireContact", _tire_contact, name="Tire contact margin",
                    inputs={"sprung_mass": "kg", "unsprung_mass": "kg", "tire_stiffness": "N/m",

@@ -33,7 +33,8 @@ from .damper_design import GEOMETRY, GEOMETRY_UNITS, geometry_of
 if TYPE_CHECKING:
     from mrdamper.solvers.fem import FemResult
 
-BINDINGS = {**GEOMETRY, "turns": "MRDamper.Electromagnet.Coil.turns", "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
+BINDINGS = {**GEOMETRY, "turns": "MRDamper.Electromagnet.Coil.turns",
+            "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
             "viscosity": "MRDamper.Fluid.viscosity", "yield_scale": "MRDamper.Fluid.yield_scale",
             "velocity": "MRDamper.design_velocity"}
 OUTPUTS = {
@@ -115,11 +116,13 @@ def constraints() -> list[ConstraintBlock]:
     """The cross-check of the reluctance network against the axisymmetric FEM at one current, and
     the largest of three gap deviations (percent)."""
     return [
-        constraint("MagneticsCrossCheck", _cross_check, batch=_cross_check_batch, name="Reluctance network against the field solution",
+        constraint("MagneticsCrossCheck", _cross_check, batch=_cross_check_batch,
+                   name="Reluctance network against the field solution",
                    inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
                            "current": "A", "velocity": "m/s"},
                    outputs=OUTPUTS, defaults=BINDINGS,
-                   equation="B-H network (4.11)-(4.25) vs axisymmetric nonlinear FEM; deviation = 100 |B_net / B_fem - 1|"),
+                   equation="B-H network (4.11)-(4.25) vs axisymmetric nonlinear FEM; "
+                            "deviation = 100 |B_net / B_fem - 1|"),
         constraint("WorstDeviation", _worst, name="Largest of three deviations",
                    inputs={"low": "percent", "mid": "percent", "high": "percent"}, outputs={"worst": "percent"},
                    equation="worst = max(low, mid, high)"),

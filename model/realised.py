@@ -4,8 +4,8 @@ The sizing chain (model/sizing.py) turns the damping-ratio limits into required 
 blocks go the other way and measure the design: the damping ratios its off- and on-state
 forces give the quarter-car corner, the coil current it needs to reach the required
 on-state force, and the force law of the designed damper that the closed-loop cases simulate
-(``DesignedDamperLaw``: viscous damping and field force at half and full current). Requirements on these values can fail when the geometry, the fluid or the
-car change.
+(``DesignedDamperLaw``: viscous damping and field force at half and full current). Requirements
+on these values can fail when the geometry, the fluid or the car change.
 """
 
 from __future__ import annotations

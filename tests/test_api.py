@@ -17,7 +17,8 @@ from mrdamper.errors import MrdamperError
 
 def test_importing_mrdamper_imports_no_solver_numpy_or_model():
     probe = ("import sys, mrdamper; print(sorted(m for m in sys.modules if m.split('.')[0] in "
-             "('numpy', 'scipy', 'numba', 'networkx', 'pydantic') or m.startswith(('mrdamper.solvers', 'mrdamper.api'))))")
+             "('numpy', 'scipy', 'numba', 'networkx', 'pydantic') "
+             "or m.startswith(('mrdamper.solvers', 'mrdamper.api'))))")
     done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
     assert done.stdout.strip() == "[]"
 

@@ -94,7 +94,8 @@ def test_the_pre_commit_hook_checks_the_project_and_rejects_bad_input(springmass
     (hook,) = yaml.safe_load(HOOKS.read_text())
     assert hook["id"] == "mrdamper-check" and hook["language"] == "python" and hook["pass_filenames"] is False
     files = re.compile(hook["files"])
-    assert files.search("requirements/reqs.yaml") and files.search("model/__init__.py") and not files.search("README.md")
+    assert (files.search("requirements/reqs.yaml") and files.search("model/__init__.py")
+            and not files.search("README.md"))
     (command,) = _mrdamper_commands([hook["entry"]])
     assert command[0] == "check"
     assert _run_in(springmass, monkeypatch, [command]) == [0]

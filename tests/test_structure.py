@@ -1,8 +1,10 @@
-"""The house rules the code keeps: no import circle, layers point one way, modules stay small."""
+"""The house rules the code keeps: no import circle, layers point one way, modules stay small, lines
+stay within 120 characters."""
 
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import networkx as nx
@@ -82,4 +84,19 @@ def test_no_module_is_over_500_lines_without_saying_why():
         text = path.read_text(encoding="utf-8")
         if text.count("\n") > MAX_LINES and "longer than 500 lines because" not in text[:2000]:
             long.append(f"{name}: {text.count(chr(10))} lines")
+    assert long == []
+
+
+MAX_COLUMNS = 120
+#: a trailing pragma comment, which ruff's E501 does not count either
+_PRAGMA = re.compile(r"\s+# (noqa|type: ignore)\b.*$")
+
+
+def test_no_line_of_python_is_over_120_characters():
+    python = [p for folder in (*PACKAGES, "tests", "benchmarks") for p in (ROOT / folder).rglob("*.py")]
+    python += [ROOT / "setup.py"]
+    long = [f"{path.relative_to(ROOT)}:{number}: {len(line)} characters"
+            for path in python
+            for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), start=1)
+            if len(_PRAGMA.sub("", line)) > MAX_COLUMNS]
     assert long == []

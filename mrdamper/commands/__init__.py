@@ -30,7 +30,8 @@ class Command:
     add_arguments: Callable[[argparse.ArgumentParser], None]
     run: Callable[[argparse.Namespace], int]
     description: str = ""
-    exit_codes: str = "  0  success\n  2  bad input (unknown name, impossible parameter, malformed file) or internal error\n"
+    exit_codes: str = ("  0  success\n"
+                       "  2  bad input (unknown name, impossible parameter, malformed file) or internal error\n")
 
 
 def add_project_arguments(parser: argparse.ArgumentParser) -> None:

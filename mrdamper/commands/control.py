@@ -62,7 +62,8 @@ def _plot(directory: Path, duration_s: float) -> list[Path]:
     fig = Figure(figsize=(6, 4.5))
     ax = fig.add_subplot()
     ax.plot(loci.real, loci.imag, ".", ms=2)
-    ax.plot(np.real(thesis_plant.thesis_transfer_function().poles), np.imag(thesis_plant.thesis_transfer_function().poles), "kx")
+    ax.plot(np.real(thesis_plant.thesis_transfer_function().poles),
+            np.imag(thesis_plant.thesis_transfer_function().poles), "kx")
     ax.set_xlabel("real (1/s)")
     ax.set_ylabel("imaginary (rad/s)")
     ax.set_title("Root locus of 1 + K G(s), G = (5.11) (thesis figure 5.2)")
@@ -78,7 +79,8 @@ def _plot(directory: Path, duration_s: float) -> list[Path]:
     ax.axhline(75.0, color="k", lw=0.5)
     ax.set_xlabel("time (s)")
     ax.set_ylabel("sprung displacement (mm)")
-    ax.set_title(f"75 mm step, Bouc-Wen quarter car; PID Kp={design.gains.kp:g} Ki={design.gains.ki:g} Kd={design.gains.kd:g}")
+    ax.set_title(f"75 mm step, Bouc-Wen quarter car; PID Kp={design.gains.kp:g} Ki={design.gains.ki:g} "
+                 f"Kd={design.gains.kd:g}")
     ax.legend()
     path = directory / "step-controlled.png"
     with atomic.atomic_path(path) as tmp:
@@ -112,7 +114,8 @@ def _run(args: argparse.Namespace) -> int:
     print("             den:", " ".join(f"{c:.4g}" for c in tf["den"]))
     g = report["pid"]
     print(f"PID: Kp={g['kp']:g} N/m  Ki={g['ki']:g} N/(m s)  Kd={g['kd']:g} N s/m  stable={report['stable']}")
-    print(f"{'road':12s} {'controller':17s} {'overshoot%':>10s} {'settle s':>8s} {'rms a':>7s} {'Wk rms':>7s} {'peak F':>8s} {'peak I':>6s} in-range")
+    print(f"{'road':12s} {'controller':17s} {'overshoot%':>10s} {'settle s':>8s} {'rms a':>7s} {'Wk rms':>7s} "
+          f"{'peak F':>8s} {'peak I':>6s} in-range")
     for row in report["table"]:
         settle = "-" if row["settling_time_s"] is None else f"{row['settling_time_s']:.2f}"
         print(

@@ -75,7 +75,8 @@ def design_summary(geometry: DamperGeometry, current_a: float, velocity_m_per_s:
     margins of the saturation-aware problem at 2 A / 0.5 m/s."""
     sp = spring.thesis_sizing()
     on = valve.damper_force(geometry, current_a, velocity_m_per_s, fluid=calibrated_fluid())
-    on_nl = valve.damper_force(geometry, current_a, velocity_m_per_s, magnetic_model="nonlinear", fluid=calibrated_fluid())
+    on_nl = valve.damper_force(geometry, current_a, velocity_m_per_s, magnetic_model="nonlinear",
+                               fluid=calibrated_fluid())
     off = valve.damper_force(geometry, 0.0, velocity_m_per_s, fluid=calibrated_fluid())
     report = design_report.design_report(geometry)
     cal = default_calibration()

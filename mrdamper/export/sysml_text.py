@@ -230,7 +230,8 @@ def _unit_symbols(model: SystemModel) -> set[str]:
         units += [v.unit for v in block.values] + [p.unit for p in block.ports]
     for block in model.elements(ConstraintBlock):
         units += [p.unit for p in block.parameters]
-    return {symbol for unit in units if unit and _UNIT_LITERAL.match(unit) for symbol in re.findall(r"[A-Za-z_]+", unit)}
+    return {symbol for unit in units if unit and _UNIT_LITERAL.match(unit)
+            for symbol in re.findall(r"[A-Za-z_]+", unit)}
 
 
 def unit_declaration(symbol: str) -> str | None:

@@ -135,14 +135,16 @@ def generate() -> str:
         "does not define its non-step figures, so only the step row is comparable). "
         "Improvement = (uncontrolled - controlled) / uncontrolled.",
         "",
-        "| road | thesis unc. | thesis PID | thesis impr. % | ours unc. | ours PID (ideal) | impr. % | ours PID through MR damper | impr. % |",
+        "| road | thesis unc. | thesis PID | thesis impr. % | ours unc. | ours PID (ideal) | impr. % "
+        "| ours PID through MR damper | impr. % |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for t in ideal:
         m = real[t.road]
         out.append(
             f"| {t.road} | {t.thesis_uncontrolled:g} | {t.thesis_controlled:g} | {t.thesis_improvement:g} | "
-            f"{t.uncontrolled:.2f} | {t.controlled:.2f} | {t.improvement:.1f} | {m.controlled:.2f} | {m.improvement:.1f} |"
+            f"{t.uncontrolled:.2f} | {t.controlled:.2f} | {t.improvement:.1f} | "
+            f"{m.controlled:.2f} | {m.improvement:.1f} |"
         )
     out += [
         "",
@@ -151,7 +153,8 @@ def generate() -> str:
         "",
         "## Every controller on every road",
         "",
-        "| road | controller | overshoot % | settling s | RMS a m/s^2 | W_k RMS a | RMS travel mm | RMS tire defl. mm | peak F N | RMS F N | peak I A | in range | active demand % |",
+        "| road | controller | overshoot % | settling s | RMS a m/s^2 | W_k RMS a | RMS travel mm | "
+        "RMS tire defl. mm | peak F N | RMS F N | peak I A | in range | active demand % |",
         "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
@@ -174,7 +177,8 @@ def generate() -> str:
         f"{thesis_on:.1f} N at 2 A at 0.5 m/s in the thesis's linear circuit, {thesis_sat:.1f} N once its "
         f"steel saturates: a controllable band of {thesis_on - thesis_off:.0f} N at best, and it can only "
         f"resist the relative motion. The ideal PID of chapter 6 needs up to {pid_peak['step']:.0f} N on the "
-        f"step (by its design constraint) and up to {max(pid_peak.values()):.0f} N on the {max(pid_peak, key=pid_peak.get)} road, and "
+        f"step (by its design constraint) and up to {max(pid_peak.values()):.0f} N on the "
+        f"{max(pid_peak, key=pid_peak.get)} road, and "
         f"{100 * min(active):.0f}-{100 * max(active):.0f} % of the time it asks for a force that would inject "
         "energy; the same PID through the MR damper (inverse Bouc-Wen model, 0-2 A, 5 ms lag, force capped at "
         f"{semi_active.MAX_FORCE_N:g} N) keeps only a fraction of the ideal improvement, because the thesis "

@@ -78,7 +78,8 @@ _FEM_FIGURES = (
 def _fem_section(geometries: dict[str, DamperGeometry]) -> list[str]:
     """The axisymmetric FEM of the magnetic circuit against the reluctance networks (issue 14)."""
     at_2a = {name: solve_axisymmetric(g, 2.0) for name, g in geometries.items()}  # with the refinement check
-    solved = {(name, i): (valve.damper_force(g, i, 0.5, fluid=calibrated_fluid()), valve.damper_force(g, i, 0.5, magnetic_model="nonlinear", fluid=calibrated_fluid()),
+    solved = {(name, i): (valve.damper_force(g, i, 0.5, fluid=calibrated_fluid()),
+                          valve.damper_force(g, i, 0.5, magnetic_model="nonlinear", fluid=calibrated_fluid()),
                           solve_axisymmetric(g, i, check_convergence=False))
               for name, g in geometries.items() for i in FEM_CURRENTS_A}
     worst = {name: max(100 * abs(bh.gap_flux_density_t / fem.gap_flux_density_t - 1)
@@ -140,7 +141,8 @@ def _active_limits(margins: dict[str, float]) -> dict[str, bool]:
     (1 N of a force, 0.02 A/mm^2 of the current density, 0.2 mm of the package diameter)."""
     bands = {"off_state_force_N": ("the off-state minimum", 1.0), "off_state_force_cap_N": ("the off-state cap", 1.0),
              "coil_current_density_A_per_mm2": ("the coil current density", 0.02),
-             "outer_diameter_m": ("the package diameter", 0.2 * MM), "steel_flux_density_T": ("the steel's knee", 0.005)}
+             "outer_diameter_m": ("the package diameter", 0.2 * MM),
+             "steel_flux_density_T": ("the steel's knee", 0.005)}
     return {name: abs(margins[key]) <= band for key, (name, band) in bands.items() if key in margins}
 
 
@@ -191,22 +193,31 @@ def generate() -> str:
         "",
         "| Quantity | Thesis | Ours | Deviation | Reading |",
         "|---|---|---|---|---|",
-        _row("spring force (N)", 3306, sp["max_force_N"], "Ms MR^2 = 508.8 kg back-solved from 3306 N (calibration, see spring.py)"),
+        _row("spring force (N)", 3306, sp["max_force_N"],
+             "Ms MR^2 = 508.8 kg back-solved from 3306 N (calibration, see spring.py)"),
         _row("min damping force (N)", 826, sp["force_range_N"][0], "0.25 x spring force; the thesis's 726 N is a slip"),
         _row("max damping force (N)", 2150, sp["force_range_N"][1], "0.65 x spring force"),
         _row("min damping force as c / c_crit (N)", 826, aware.min_off_state_force_n,
-             "(4.6) read as 0.25 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target (826 N gives zeta 0.215)"),
+             "(4.6) read as 0.25 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target "
+             "(826 N gives zeta 0.215)"),
         _row("max damping force as c / c_crit (N)", 2150, aware.min_on_state_force_n,
-             "(4.7) read as 0.65 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target (2150 N gives zeta 0.56)"),
-        _row("max piston velocity (m/s)", 0.528, sp["velocity_m_per_s"], "7 cm at 1.2 Hz; the thesis rounds to 0.5 m/s, which we use for forces"),
-        _row("gap flux density at 2 A (T)", 1.3039, on.gap_flux_density_t, "fitted exactly: it fixes N (calibration datum)"),
-        _row("force at 0 A, text / fig. 4.4 (N)", 821.9, off.total_n, "we fit Table 4.1's 829.1 N; the text's 821.9 N is 0.9 % lower"),
+             "(4.7) read as 0.65 x 2 sqrt(K_s M_s) x 0.5 m/s: the `optimized` design's target "
+             "(2150 N gives zeta 0.56)"),
+        _row("max piston velocity (m/s)", 0.528, sp["velocity_m_per_s"],
+             "7 cm at 1.2 Hz; the thesis rounds to 0.5 m/s, which we use for forces"),
+        _row("gap flux density at 2 A (T)", 1.3039, on.gap_flux_density_t,
+             "fitted exactly: it fixes N (calibration datum)"),
+        _row("force at 0 A, text / fig. 4.4 (N)", 821.9, off.total_n,
+             "we fit Table 4.1's 829.1 N; the text's 821.9 N is 0.9 % lower"),
         _row("force at 0 A, Table 4.1 (N)", 829.1039, off.total_n, "calibration datum (design point)"),
         _row("force at 2 A, text / fig. 4.4 (N)", 2183.6, on.total_n, "we fit Table 4.2's 2187.4 N"),
         _row("force at 2 A, Table 4.2 (N)", 2187.4, on.total_n, "calibration datum (design point)"),
-        _row("gap slope (N/mm), (4.1)", 3500, sensitivity.thesis_gap_slope(), "thesis arithmetic redone: (1585.1 - 1374.8)/(1.18 - 1.12) = 3505"),
-        _row("gap slope the thesis's way, our forces (N/mm)", 3500, our_table_slope, "rows 3-4 of Table 4.2 with our model; all five variables change between the rows"),
-        _row("gap slope one-at-a-time at 2 A (N/mm)", 3500, abs(oat_gap.slope_n_per_mm), "true OAT slope at the thesis geometry (negative: force falls with gap)"),
+        _row("gap slope (N/mm), (4.1)", 3500, sensitivity.thesis_gap_slope(),
+             "thesis arithmetic redone: (1585.1 - 1374.8)/(1.18 - 1.12) = 3505"),
+        _row("gap slope the thesis's way, our forces (N/mm)", 3500, our_table_slope,
+             "rows 3-4 of Table 4.2 with our model; all five variables change between the rows"),
+        _row("gap slope one-at-a-time at 2 A (N/mm)", 3500, abs(oat_gap.slope_n_per_mm),
+             "true OAT slope at the thesis geometry (negative: force falls with gap)"),
         _row("Table 8.3 analytical damping force (N)", 1955.52, linear_demand,
              "our reading: Max of the linearized Bouc-Wen quarter car's damper force on the 75 mm step"),
         _row("Table 8.3 simulated damping force (N)", 2003, simulated_demand,
@@ -241,7 +252,8 @@ def generate() -> str:
         "",
         "Reading and choice of the default: only eta (2L + z) is identified by Table 4.1. With the",
         "datasheet eta = 0.112 Pa s the thesis's 829 N at 0 A and 0.5 m/s needs a flow length 2L + z",
-        f"of {(2 * geo.pole_length_m + cal_z.coil_width_m) / MM:.0f} mm, a coil width of {cal_z.coil_width_m / MM:.0f} mm and",
+        f"of {(2 * geo.pole_length_m + cal_z.coil_width_m) / MM:.0f} mm, a coil width of "
+        f"{cal_z.coil_width_m / MM:.0f} mm and",
         f"{cal_z.coil_turns:.0f} turns: no monotube piston is 20 cm long, and links 4 and 8 of the",
         "magnetic circuit would be that long too. With a buildable z = 10 mm (piston 39 mm long, the",
         f"{cal.coil_turns:.0f} turns fit the 12 x 10 mm window at about 10 A/mm^2) the viscosity must be",
@@ -249,7 +261,8 @@ def generate() -> str:
         "default: the viscosity of (4.29) is an effective one (a Newtonian parallel-plate formula",
         "without the off-state yield stress, shear thinning, entry/exit losses or temperature; the",
         "datasheet value is at 40 C), the geometry is not negotiable, and the default also fits the",
-        f"twelve rows better ({100 * cal.rms_relative_residual:.0f} % against {100 * cal_z.rms_relative_residual:.0f} % RMS). Read it as a",
+        f"twelve rows better ({100 * cal.rms_relative_residual:.0f} % against "
+        f"{100 * cal_z.rms_relative_residual:.0f} % RMS). Read it as a",
         "statement about Table 4.1, not about MRF-132DG: with the datasheet viscosity and a buildable",
         "piston the off-state force of the thesis geometry would be about a fifth of 829 N. Both",
         "variants stay runnable (`calibrate(free_viscous=\"coil_width\")`). Carlson's yield-stress",
@@ -264,17 +277,22 @@ def generate() -> str:
         "|---|---|---|---|---|",
     ]
     for r in cal.rows:
-        lines.append(f"| {r.source} | {r.thesis:.4g} | {r.model:.4g} | {_dev(r.thesis, r.model)} | {'yes' if r.fitted else 'no'} |")
+        lines.append(f"| {r.source} | {r.thesis:.4g} | {r.model:.4g} | {_dev(r.thesis, r.model)} | "
+                     f"{'yes' if r.fitted else 'no'} |")
     lines += [
         "",
         "## Table 4.3 and the constraints (4.34) at the thesis geometry",
         "",
         "| Constraint | Value | Limit | Margin | Met |",
         "|---|---|---|---|---|",
-        f"| off-state force (N) | {thesis_ev.off_state_force_n:.1f} | >= 826 | {thesis_ev.margins['off_state_force_N']:+.1f} | {thesis_ev.margins['off_state_force_N'] >= 0} |",
-        f"| on-state force (N) | {thesis_ev.on_state_force_n:.1f} | >= 2150 | {thesis_ev.margins['on_state_force_N']:+.1f} | {thesis_ev.margins['on_state_force_N'] >= 0} |",
-        f"| gap flux density (T) | {thesis_ev.gap_flux_density_t:.4f} | < 1.5 | {thesis_ev.margins['gap_flux_density_T']:+.4f} | {thesis_ev.margins['gap_flux_density_T'] >= 0} |",
-        f"| steel max flux density (T) | {thesis_ev.steel_max_flux_density_t:.2f} | {magnetic.STEEL_SATURATION_LIMIT_T:g} (knee) | "
+        f"| off-state force (N) | {thesis_ev.off_state_force_n:.1f} | >= 826 | "
+        f"{thesis_ev.margins['off_state_force_N']:+.1f} | {thesis_ev.margins['off_state_force_N'] >= 0} |",
+        f"| on-state force (N) | {thesis_ev.on_state_force_n:.1f} | >= 2150 | "
+        f"{thesis_ev.margins['on_state_force_N']:+.1f} | {thesis_ev.margins['on_state_force_N'] >= 0} |",
+        f"| gap flux density (T) | {thesis_ev.gap_flux_density_t:.4f} | < 1.5 | "
+        f"{thesis_ev.margins['gap_flux_density_T']:+.4f} | {thesis_ev.margins['gap_flux_density_T'] >= 0} |",
+        f"| steel max flux density (T) | {thesis_ev.steel_max_flux_density_t:.2f} | "
+        f"{magnetic.STEEL_SATURATION_LIMIT_T:g} (knee) | "
         f"{magnetic.STEEL_SATURATION_LIMIT_T - thesis_ev.steel_max_flux_density_t:+.2f} | "
         f"{thesis_ev.steel_max_flux_density_t <= magnetic.STEEL_SATURATION_LIMIT_T}"
         f"{': saturated ' + ', '.join(thesis_ev.saturated_links) if thesis_ev.saturated_links else ''} |",
@@ -295,13 +313,18 @@ def generate() -> str:
         "| Thesis geometry, 2 A, 0.5 m/s | Thesis | Linear circuit | Nonlinear circuit |",
         "|---|---|---|---|",
         f"| gap flux density (T) | 1.3039 | {on.gap_flux_density_t:.4f} | {on_nl.gap_flux_density_t:.4f} |",
-        f"| core, link 8 (T) | not printed | {on.magnetic.link_flux_density_t[7]:.2f} | {on_nl.magnetic.link_flux_density_t[7]:.2f} |",
-        f"| flanges, links 1/7 (T) | not printed | {on.magnetic.link_flux_density_t[0]:.2f} | {on_nl.magnetic.link_flux_density_t[0]:.2f} |",
-        f"| cylinder wall, link 4 (T) | not printed | {on.magnetic.link_flux_density_t[3]:.2f} | {on_nl.magnetic.link_flux_density_t[3]:.2f} |",
-        f"| yield stress in the gap (kPa) | not printed | {on.yield_stress_pa / 1e3:.1f} | {on_nl.yield_stress_pa / 1e3:.1f} |",
+        f"| core, link 8 (T) | not printed | {on.magnetic.link_flux_density_t[7]:.2f} | "
+        f"{on_nl.magnetic.link_flux_density_t[7]:.2f} |",
+        f"| flanges, links 1/7 (T) | not printed | {on.magnetic.link_flux_density_t[0]:.2f} | "
+        f"{on_nl.magnetic.link_flux_density_t[0]:.2f} |",
+        f"| cylinder wall, link 4 (T) | not printed | {on.magnetic.link_flux_density_t[3]:.2f} | "
+        f"{on_nl.magnetic.link_flux_density_t[3]:.2f} |",
+        f"| yield stress in the gap (kPa) | not printed | {on.yield_stress_pa / 1e3:.1f} | "
+        f"{on_nl.yield_stress_pa / 1e3:.1f} |",
         f"| force at 2 A (N) | 2187.4 (Table 4.2), 2183.6 (text) | {on.total_n:.1f} | {on_nl.total_n:.1f} |",
         f"| force at 0 A (N) | 829.1 | {off.total_n:.1f} | {off.total_n:.1f} |",
-        f"| steel links above 1.5 T | - | {', '.join(on.magnetic.saturated_links) or 'none'} | {', '.join(on_nl.magnetic.saturated_links) or 'none'} |",
+        f"| steel links above 1.5 T | - | {', '.join(on.magnetic.saturated_links) or 'none'} | "
+        f"{', '.join(on_nl.magnetic.saturated_links) or 'none'} |",
         "",
         "Once saturation is modelled the thesis geometry cannot reach 2150 N. The rough bound: an",
         "unsaturated core needs pi Rc^2 x 1.5 T >= B_gap 2 pi L (R + g/2).",
@@ -312,11 +335,14 @@ def generate() -> str:
         "3.07 tau_y(B_gap,max) L Ap / g. The viscous force does not depend on the current, so a",
         "design with the off-state force in 826-867 N (the 5 % tolerance of section 4.2) needs a",
         f"field force of {bound.needed_field_force_n:.0f} N. Over a {bound.grid_points}-point grid of the thesis box",
-        f"(Tables 4.1/4.2: R 15-21, Rc 6-9, L 12-14.5, g 1.0-1.3, t 7-10 mm) the bound is at most {bound.max_field_force_n:.0f} N",
+        "(Tables 4.1/4.2: R 15-21, Rc 6-9, L 12-14.5, g 1.0-1.3, t 7-10 mm) the bound is at most "
+        f"{bound.max_field_force_n:.0f} N",
         "(at R/Rc/L/g/t = " + "/".join(f"{v / MM:g}" for v in bound.max_field_force_at) + " mm), a third of what is",
         "needed. The saturation-aware search over the box, with these targets, ends infeasible (on-state margin",
-        f"{box_aware.best.margins['on_state_force_N']:+.0f} N, steel margin {box_aware.best.margins['steel_flux_density_T']:+.2f} T). If the off-state cap is dropped",
-        f"the bound (largest viscous plus field force, {bound.max_on_state_force_n:.0f} N) no longer excludes the box by",
+        f"{box_aware.best.margins['on_state_force_N']:+.0f} N, steel margin "
+        f"{box_aware.best.margins['steel_flux_density_T']:+.2f} T). If the off-state cap is dropped",
+        f"the bound (largest viscous plus field force, {bound.max_on_state_force_n:.0f} N) no longer excludes "
+        "the box by",
         "itself: a small gap buys 2150 N from viscous force alone, i.e. a near-passive damper.",
         "",
         "## Optimization (Hooke-Jeeves, (4.33) subject to (4.34))",
@@ -334,19 +360,23 @@ def generate() -> str:
         shown.append(opt.history[-1])
     for i, ev in enumerate(shown):
         x = [getattr(ev.geometry, n) / MM for n in THESIS_DESIGN_M]
-        lines.append(f"| {i} | " + " | ".join(f"{v:.3f}" for v in x) + f" | {ev.off_state_force_n:.1f} | {ev.on_state_force_n:.1f} | {ev.objective:.4f} |")
+        lines.append(f"| {i} | " + " | ".join(f"{v:.3f}" for v in x)
+                     + f" | {ev.off_state_force_n:.1f} | {ev.on_state_force_n:.1f} | {ev.objective:.4f} |")
     b = opt.best
     lines += [
         "",
         "Optimum: " + ", ".join(f"{SYMBOLS[n]} {getattr(b.geometry, n) / MM:.3f} mm" for n in THESIS_DESIGN_M)
         + f"; F(0 A) {b.off_state_force_n:.1f} N, F(2 A) {b.on_state_force_n:.1f} N, D {b.dynamic_range:.3f},"
-        f" B {b.gap_flux_density_t:.4f} T; thesis geometry objective {thesis_ev.objective:.4f}, optimum {b.objective:.4f}.",
+        f" B {b.gap_flux_density_t:.4f} T; thesis geometry objective {thesis_ev.objective:.4f}, "
+        f"optimum {b.objective:.4f}.",
         "",
         "## Saturation-aware optimization (the `optimized` variant)",
         "",
         "Problem: (4.33) as above subject to (4.34), with (4.6)-(4.7) read as damping ratios c / c_crit of the",
-        f"corner: the off-state force in {aware.min_off_state_force_n:.0f}-{aware.max_off_state_force_n:.0f} N (zeta 0.25 and the 5 % tolerance) and the",
-        f"on-state force >= {aware.min_on_state_force_n:.0f} N (zeta 0.65), F_t = {aware.target_force_n:.0f} N, D_t = {aware.target_dynamic_range:.3f}; plus no steel",
+        f"corner: the off-state force in {aware.min_off_state_force_n:.0f}-{aware.max_off_state_force_n:.0f} N "
+        "(zeta 0.25 and the 5 % tolerance) and the",
+        f"on-state force >= {aware.min_on_state_force_n:.0f} N (zeta 0.65), F_t = {aware.target_force_n:.0f} N, "
+        f"D_t = {aware.target_dynamic_range:.3f}; plus no steel",
         "link above 1.5 T at 2 A, the on-state force, B_gap and steel densities from the nonlinear",
         "circuit, the calibrated coil (N turns, z 10 mm) fitting its window (R - Rc) z at <= 12 A/mm^2",
         "(fill 0.6), and an outer diameter 2 (R + g + t) <= 80 mm. Searched over the design envelope",
@@ -360,10 +390,11 @@ def generate() -> str:
     for n in THESIS_DESIGN_M:
         lo, hi = optimization.DEFAULT_BOUNDS_M[n]
         elo, ehi = aware.bounds[n]
-        lines.append(f"| {SYMBOLS[n]} | {lo / MM:g}-{hi / MM:g} | {elo / MM:g}-{ehi / MM:g} | {getattr(best.geometry, n) / MM:.3f} |")
+        lines.append(f"| {SYMBOLS[n]} | {lo / MM:g}-{hi / MM:g} | {elo / MM:g}-{ehi / MM:g} | "
+                     f"{getattr(best.geometry, n) / MM:.3f} |")
     zlo, zhi = optimization.COIL_WIDTH_ENVELOPE_M
-    lines.append(f"| z (coil width) | {thesis_geometry().coil_width_m / MM:g} (calibration) | {zlo / MM:g}-{zhi / MM:g} "
-                 f"| {best.geometry.coil_width_m / MM:.3f} |")
+    lines.append(f"| z (coil width) | {thesis_geometry().coil_width_m / MM:g} (calibration) | "
+                 f"{zlo / MM:g}-{zhi / MM:g} | {best.geometry.coil_width_m / MM:.3f} |")
     m = rep["margins"]
     r_room = aware.bounds["piston_radius_m"][1] - best.geometry.piston_radius_m
     lines += [
@@ -372,15 +403,27 @@ def generate() -> str:
         "",
         "| Quantity | Optimum | Limit | Margin | Thesis geometry |",
         "|---|---|---|---|---|",
-        f"| off-state force, 0 A (N) | {rep['off_state_force_N']:.1f} | >= {aware.min_off_state_force_n:.0f} (and <= {aware.max_off_state_force_n:.0f}) | {m['off_state_force_N']:+.1f} ({m['off_state_force_cap_N']:+.2f} to the cap) | {thesis_rep['off_state_force_N']:.1f} |",
-        f"| on-state force, 2 A, nonlinear (N) | {rep['nonlinear']['on_state_force_N']:.1f} | >= {aware.min_on_state_force_n:.0f} | {m['on_state_force_N']:+.1f} | {thesis_rep['nonlinear']['on_state_force_N']:.1f} |",
-        f"| on-state force, 2 A, linear (N) | {rep['linear']['on_state_force_N']:.1f} | (thesis model) | {rep['linear']['on_state_force_N'] - aware.min_on_state_force_n:+.1f} | {thesis_rep['linear']['on_state_force_N']:.1f} |",
-        f"| gap flux density, nonlinear (T) | {rep['nonlinear']['gap_flux_density_T']:.3f} | (0, 1.5] | {m['gap_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['gap_flux_density_T']:.3f} |",
-        f"| steel max flux density, nonlinear (T) | {rep['nonlinear']['steel_max_flux_density_T']:.3f} | <= 1.5 | {m['steel_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['steel_max_flux_density_T']:.3f} |",
-        f"| steel max flux density, linear (T) | {rep['linear']['steel_max_flux_density_T']:.3f} | (not the constraint) | - | {thesis_rep['linear']['steel_max_flux_density_T']:.3f} |",
-        f"| coil current density (A/mm^2) | {rep['coil_current_density_A_per_mm2']:.2f} | <= 12 | {m['coil_current_density_A_per_mm2']:+.3f} | {thesis_rep['coil_current_density_A_per_mm2']:.2f} |",
-        f"| outer diameter (mm) | {rep['outer_diameter_mm']:.2f} | <= 80 | {m['outer_diameter_m'] / MM:+.3f} | {thesis_rep['outer_diameter_mm']:.2f} |",
-        f"| dynamic range, nonlinear | {rep['nonlinear']['dynamic_range']:.3f} | - | - | {thesis_rep['nonlinear']['dynamic_range']:.3f} |",
+        f"| off-state force, 0 A (N) | {rep['off_state_force_N']:.1f} | >= {aware.min_off_state_force_n:.0f} "
+        f"(and <= {aware.max_off_state_force_n:.0f}) | {m['off_state_force_N']:+.1f} "
+        f"({m['off_state_force_cap_N']:+.2f} to the cap) | {thesis_rep['off_state_force_N']:.1f} |",
+        f"| on-state force, 2 A, nonlinear (N) | {rep['nonlinear']['on_state_force_N']:.1f} | "
+        f">= {aware.min_on_state_force_n:.0f} | {m['on_state_force_N']:+.1f} | "
+        f"{thesis_rep['nonlinear']['on_state_force_N']:.1f} |",
+        f"| on-state force, 2 A, linear (N) | {rep['linear']['on_state_force_N']:.1f} | (thesis model) | "
+        f"{rep['linear']['on_state_force_N'] - aware.min_on_state_force_n:+.1f} | "
+        f"{thesis_rep['linear']['on_state_force_N']:.1f} |",
+        f"| gap flux density, nonlinear (T) | {rep['nonlinear']['gap_flux_density_T']:.3f} | (0, 1.5] | "
+        f"{m['gap_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['gap_flux_density_T']:.3f} |",
+        f"| steel max flux density, nonlinear (T) | {rep['nonlinear']['steel_max_flux_density_T']:.3f} | "
+        f"<= 1.5 | {m['steel_flux_density_T']:+.3f} | {thesis_rep['nonlinear']['steel_max_flux_density_T']:.3f} |",
+        f"| steel max flux density, linear (T) | {rep['linear']['steel_max_flux_density_T']:.3f} | "
+        f"(not the constraint) | - | {thesis_rep['linear']['steel_max_flux_density_T']:.3f} |",
+        f"| coil current density (A/mm^2) | {rep['coil_current_density_A_per_mm2']:.2f} | <= 12 | "
+        f"{m['coil_current_density_A_per_mm2']:+.3f} | {thesis_rep['coil_current_density_A_per_mm2']:.2f} |",
+        f"| outer diameter (mm) | {rep['outer_diameter_mm']:.2f} | <= 80 | {m['outer_diameter_m'] / MM:+.3f} | "
+        f"{thesis_rep['outer_diameter_mm']:.2f} |",
+        f"| dynamic range, nonlinear | {rep['nonlinear']['dynamic_range']:.3f} | - | - | "
+        f"{thesis_rep['nonlinear']['dynamic_range']:.3f} |",
         "",
         "Reading: the active limits of the optimum are "
         + ", ".join(name for name, margin in _active_limits(m).items() if margin)

@@ -55,13 +55,15 @@ def step_responses(folder: Path) -> Figure:
         ax.plot(response.t, 1000 * response.zs, label=label, lw=1.0)
     ax.axhline(75.0, color="0.5", lw=0.6, ls="--")
     ax.set(xlabel="time [s]", ylabel="sprung mass zs [mm]", title="75 mm step, thesis quarter car (Table 2.1)")
-    return _finish(fig, folder, "dynamics-step-responses.png", "upper right"), "Step responses of the four damper models (figs 3.7-3.10)"
+    return (_finish(fig, folder, "dynamics-step-responses.png", "upper right"),
+            "Step responses of the four damper models (figs 3.7-3.10)")
 
 
 def force_velocity_loops(folder: Path) -> Figure:
     """Force-velocity loops of the thesis Bouc-Wen set and of Spencer et al. (1997), 0 and full command."""
     fig, axes = _figure(1, 2, (10.0, 4.2))
-    cases = ((axes[0][0], "Bouc-Wen (thesis Table 2.4), 20 mm at 1.5 Hz", dampers.BOUC_WEN_THESIS, 0.02, 1.5, (0.0, 5.0)),
+    cases = ((axes[0][0], "Bouc-Wen (thesis Table 2.4), 20 mm at 1.5 Hz", dampers.BOUC_WEN_THESIS, 0.02, 1.5,
+              (0.0, 5.0)),
              (axes[0][1], "Spencer et al. (1997), 15 mm at 2.5 Hz", dampers.SPENCER_1997, 0.015, 2.5, (0.0, 2.25)))
     for ax, title, damper, amplitude, frequency, volts in cases:
         for v in volts:
@@ -71,7 +73,8 @@ def force_velocity_loops(folder: Path) -> Figure:
                                                        record_every=1), frequency)
             ax.plot(loop.velocity, loop.force, label=f"{v:g} V", lw=1.0)
         ax.set(xlabel="piston velocity [m/s]", ylabel="damper force [N]", title=title)
-    return _finish(fig, folder, "dynamics-force-velocity-loops.png", "upper left"), "Force-velocity loops (figs 2.4-2.9; Spencer 1997)"
+    return (_finish(fig, folder, "dynamics-force-velocity-loops.png", "upper left"),
+            "Force-velocity loops (figs 2.4-2.9; Spencer 1997)")
 
 
 def bode(folder: Path) -> Figure:

@@ -14,7 +14,8 @@ from mrdamper.errors import ParameterError
 def finite(name: str, value: float) -> float:
     """``value`` as a float; ParameterError naming ``name`` unless it is a finite number (any unit:
     the solvers pass SI)."""
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) or not math.isfinite(value):
+    if (isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating))
+            or not math.isfinite(value)):
         raise ParameterError(f"must be a finite number, got {value!r}", element=name)
     return float(value)
 

@@ -25,7 +25,8 @@ eta (2L + z) is attributed to the fluid: eta_eff = 5.1 x the datasheet value. Bo
 variants reproduce the design-point rows exactly; the default also has the smaller
 residual over the twelve table rows (45 % against 53 % RMS). Read the effective viscosity
 as a statement about Table 4.1, not about MRF-132DG: with the datasheet viscosity and a
-buildable piston the thesis's off-state force would be about a fifth of 829 N. Two row selections are offered: ``"design_point"`` fits only the
+buildable piston the thesis's off-state force would be about a fifth of 829 N.
+Two row selections are offered: ``"design_point"`` fits only the
 thesis geometry's rows (the last row of each table, the design the rest of the model
 uses; two equations, two unknowns) and reports the other ten rows as residuals;
 ``"all"`` fits all twelve rows in relative least squares.
@@ -224,10 +225,12 @@ def calibrate(
     out_rows: list[CalibrationRow] = []
     for i, row in enumerate(TABLE_GEOMETRIES_MM):
         label = "R {} Rc {} L {} g {} t {} mm".format(*row)
-        out_rows.append(CalibrationRow(f"Table 4.1 row {i + 1} ({label}), 0 A", TABLE_4_1_FORCE_N[i], off[i], i in fitted_idx))
+        out_rows.append(CalibrationRow(f"Table 4.1 row {i + 1} ({label}), 0 A", TABLE_4_1_FORCE_N[i], off[i],
+                                       i in fitted_idx))
     for i, row in enumerate(TABLE_GEOMETRIES_MM):
         label = "R {} Rc {} L {} g {} t {} mm".format(*row)
-        out_rows.append(CalibrationRow(f"Table 4.2 row {i + 1} ({label}), 2 A", TABLE_4_2_FORCE_N[i], on[i], i in fitted_idx))
+        out_rows.append(CalibrationRow(f"Table 4.2 row {i + 1} ({label}), 2 A", TABLE_4_2_FORCE_N[i], on[i],
+                                       i in fitted_idx))
     thesis_geo = _geometry(TABLE_GEOMETRIES_MM[5], z, turns)
     b = magnetic.solve_linear(thesis_geo, CALIBRATION_CURRENT_A).gap_flux_density_t
     out_rows.append(CalibrationRow("gap flux density at 2 A, thesis geometry (T)", THESIS_GAP_FLUX_DENSITY_T, b, True))

@@ -168,11 +168,15 @@ class BoucWenDamper(_Damper):
     c0b_ns_per_m_v: float = declare(
         442.0, unit="N*s/(m*V)", domain="non-negative", doc="viscous damping per volt C0b (2.15)"
     )
-    alpha_a_n_per_m: float = declare(10872.0, unit="N/m", domain="non-negative", doc="hysteretic stiffness alpha_a at 0 V (2.16)")
+    alpha_a_n_per_m: float = declare(
+        10872.0, unit="N/m", domain="non-negative", doc="hysteretic stiffness alpha_a at 0 V (2.16)"
+    )
     alpha_b_n_per_m_v: float = declare(
         49616.0, unit="N/(m*V)", domain="non-negative", doc="hysteretic stiffness per volt alpha_b (2.16)"
     )
-    eta_per_s: float = declare(0.0, unit="1/s", domain="non-negative", doc="voltage filter rate eta: du/dt = -eta (u - v)")
+    eta_per_s: float = declare(
+        0.0, unit="1/s", domain="non-negative", doc="voltage filter rate eta: du/dt = -eta (u - v)"
+    )
     voltage_v: float = declare(5.0, unit="V", domain="non-negative", doc="applied command v")
     initial_filter_v: float = declare(0.0, unit="V", domain="non-negative", doc="filter state u at t = 0")
     kind = KIND_BOUC_WEN
@@ -212,16 +216,24 @@ class SpencerDamper(_Damper):
     c0b_ns_per_m_v: float = declare(350.0, unit="N*s/(m*V)", domain="non-negative", doc="viscous damping c0 per volt")
     k0_n_per_m: float = declare(4690.0, unit="N/m", domain="non-negative", doc="stiffness k0 in series with c0")
     c1a_ns_per_m: float = declare(28300.0, unit="N*s/m", domain="positive", doc="low-velocity damping c1 at 0 V")
-    c1b_ns_per_m_v: float = declare(295.0, unit="N*s/(m*V)", domain="non-negative", doc="low-velocity damping c1 per volt")
+    c1b_ns_per_m_v: float = declare(
+        295.0, unit="N*s/(m*V)", domain="non-negative", doc="low-velocity damping c1 per volt"
+    )
     k1_n_per_m: float = declare(500.0, unit="N/m", domain="non-negative", doc="accumulator stiffness k1")
     x0_m: float = declare(0.143, unit="m", domain="real", doc="initial displacement x0 of the accumulator spring k1")
     alpha_a_n_per_m: float = declare(1.40e4, unit="N/m", domain="non-negative", doc="hysteretic stiffness alpha at 0 V")
-    alpha_b_n_per_m_v: float = declare(6.95e4, unit="N/(m*V)", domain="non-negative", doc="hysteretic stiffness per volt")
+    alpha_b_n_per_m_v: float = declare(
+        6.95e4, unit="N/(m*V)", domain="non-negative", doc="hysteretic stiffness per volt"
+    )
     gamma_per_m2: float = declare(3.63e6, unit="1/m**2", domain="non-negative", doc="hysteresis shape gamma (m^-n)")
-    beta_per_m2: float = declare(3.63e6, unit="1/m**2", domain="real", doc="hysteresis shape beta (m^-n); gamma + beta > 0")
+    beta_per_m2: float = declare(
+        3.63e6, unit="1/m**2", domain="real", doc="hysteresis shape beta (m^-n); gamma + beta > 0"
+    )
     a: float = declare(301.0, unit="", domain="positive", doc="hysteresis scale A")
     n: float = declare(2.0, unit="", domain="real", doc="hysteresis exponent n", bounds=(1.0, float("inf")))
-    eta_per_s: float = declare(190.0, unit="1/s", domain="positive", doc="voltage filter rate eta: du/dt = -eta (u - v)")
+    eta_per_s: float = declare(
+        190.0, unit="1/s", domain="positive", doc="voltage filter rate eta: du/dt = -eta (u - v)"
+    )
     voltage_v: float = declare(0.0, unit="V", domain="non-negative", doc="applied command v")
     initial_filter_v: float | None = declare(
         None, unit="V", domain="non-negative", doc="filter state u at t = 0 (None: equal to voltage_v)"

@@ -18,7 +18,8 @@ actuator's inverse model are sampled once per step at the step's start (zero-ord
 exactly like the per-step Python path of :mod:`mrdamper.solvers.semi_active`, their
 reference. Controller vector (:data:`CONTROLLER_SIZE` floats, unused entries 0), indices
 ``P_*``: PID gains K_p (N/m), K_i (N/(m s)), K_d (N s/m); skyhook and groundhook gains
-(N s/m); the band-limited skyhook's low-pass corner (rad/s); the LQR gain K on [z_s - r, zdot_s, z_u - r, zdot_u, d0]; the actuator's largest
+(N s/m); the band-limited skyhook's low-pass corner (rad/s); the LQR gain K on
+[z_s - r, zdot_s, z_u - r, zdot_u, d0]; the actuator's largest
 command (V), volts per amp (V/A) and force cap (N); the damper's own command (V) for
 ``none`` and the ideal ``pid``. Recorded channels: :data:`CHANNELS` (states, sprung
 acceleration m/s^2, damper force N, actuator force U_c N, damper command V, current A, the
@@ -349,14 +350,15 @@ def run(x, car, kind, dp, ck, cp, rr, rrd, dr, ref, impulsive, dt, rec_every, ch
     each grid point. Channels ``chans`` (indices of :data:`CHANNELS`) are written every
     ``rec_every`` steps into ``out`` (n_chans, n_rec); ``x`` ends at the final state.
 
-    The state lives in scalars (registers) between steps; the first RK4 stage is also the recorded derivative at the step's start; the open
-    loop (``ck`` 0) calls no controller.
+    The state lives in scalars (registers) between steps; the first RK4 stage is also the recorded
+    derivative at the step's start; the open loop (``ck`` 0) calls no controller.
     """
     n_steps = rr.shape[1]
     zs, vs, zu, vu, s0, s1, s2 = x[0], x[1], x[2], x[3], x[4], x[5], x[6]
     state = np.empty(STATE_SIZE)  # the state as an array, for the controller
     pid = np.zeros(2)
-    uc, v, demand, current, inc, total, status = 0.0, cp[P_OWN_COMMAND], 0.0, 0.0, 0.0, 0.0, DELIVERED  # what ck 0 gives
+    # what ck 0 gives
+    uc, v, demand, current, inc, total, status = 0.0, cp[P_OWN_COMMAND], 0.0, 0.0, 0.0, 0.0, DELIVERED
     rec = 0
     wait = 0  # steps to the next record
     for k in range(n_steps + 1):

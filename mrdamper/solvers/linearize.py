@@ -253,7 +253,8 @@ def identify_arx(u: np.ndarray, y: np.ndarray, dt_s: float, *, na: int = 4, nb: 
         rows.append(np.concatenate([-y[k - na : k][::-1], u[k - delay - nb + 1 : k - delay + 1][::-1]]))
     phi = np.asarray(rows)
     theta, *_ = np.linalg.lstsq(phi, y[start:], rcond=None)
-    return ArxModel(a=tuple(float(x) for x in theta[:na]), b=tuple(float(x) for x in theta[na:]), delay=delay, dt_s=dt_s)
+    return ArxModel(a=tuple(float(x) for x in theta[:na]), b=tuple(float(x) for x in theta[na:]), delay=delay,
+                    dt_s=dt_s)
 
 
 def fit_percent(measured: np.ndarray, modelled: np.ndarray) -> float:
@@ -306,7 +307,8 @@ def _phi(lam: np.ndarray, t: np.ndarray, order: int) -> np.ndarray:
     with np.errstate(all="ignore"):
         out = (e - 1.0) / z if order == 1 else (e - 1.0 - z) / (z * z)
     zs = z[small]
-    out[small] = (1.0 + zs / 2.0 + zs * zs / 6.0 + zs**3 / 24.0) if order == 1 else (0.5 + zs / 6.0 + zs * zs / 24.0 + zs**3 / 120.0)
+    out[small] = ((1.0 + zs / 2.0 + zs * zs / 6.0 + zs**3 / 24.0) if order == 1
+                  else (0.5 + zs / 6.0 + zs * zs / 24.0 + zs**3 / 120.0))
     out *= t[:, None] ** order
     return out
 

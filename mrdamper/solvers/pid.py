@@ -152,7 +152,8 @@ def ziegler_nichols_thesis() -> ZieglerNichols:
 def thesis_root_locus(gains: np.ndarray) -> np.ndarray:
     """Figure 5.2: closed-loop poles of 1 + K G(s) for each K in ``gains`` (rows)."""
     s = thesis_plant.thesis_transfer_function()
-    return np.array([np.sort_complex(np.roots(np.polyadd(s.minimal_den, k * np.asarray(s.minimal_num)))) for k in gains])
+    return np.array([np.sort_complex(np.roots(np.polyadd(s.minimal_den, k * np.asarray(s.minimal_num))))
+                     for k in gains])
 
 
 # --- the force loop --------------------------------------------------------------------
@@ -237,7 +238,8 @@ def closed_loop_poles(plant: LinearPlant, gains: PidGains) -> np.ndarray:
 def force_loop_transfer(plant: LinearPlant, gains: PidGains) -> control.TransferFunction:
     """L(s) = C(s) P(s): PID (5.12) times P(s) = z_s / U_c, broken at the actuator."""
     import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
-    p = control.ss2tf(control.ss(plant.a, plant.b_force[:, None], plant.output_row("sprung_displacement")[None, :], 0.0))
+    p = control.ss2tf(control.ss(plant.a, plant.b_force[:, None], plant.output_row("sprung_displacement")[None, :],
+                                 0.0))
     c = control.tf([gains.kd, gains.kp, gains.ki], [1.0, 0.0])  # (5.12)
     return control.minreal(c * p, verbose=False)
 

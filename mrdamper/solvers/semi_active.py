@@ -26,7 +26,8 @@ The realizable actuator (:class:`MrActuator`):
 
 Controllers: ideal PID (force actuator, thesis chapter 6), PID through the MR actuator
 (``pid-mr``), skyhook and groundhook (continuous through the inverse model, and on-off), the
-band-limited skyhook (``skyhook-lowpass``: the continuous skyhook on the low-passed body velocity), LQR on the linearised model (thesis 8.2, future scope) through the MR actuator.
+band-limited skyhook (``skyhook-lowpass``: the continuous skyhook on the low-passed body velocity), LQR
+on the linearised model (thesis 8.2, future scope) through the MR actuator.
 
 Every controller here also has a compiled form (``compiled(road)``, ``receive``; see
 :mod:`mrdamper.solvers.closed_loop_kernel`): the same law written once more inside the
@@ -88,7 +89,8 @@ MrDamper = dampers.BoucWenDamper | dampers.SpencerDamper | dampers.DesignedDampe
 def realizable_damper(damper: MrDamper, lag_s: float = DEFAULT_LAG_S) -> MrDamper:
     """The plant damper with the response lag: eta = 1 / lag (1/s), filter starting at 0 V."""
     if not isinstance(damper, MR_DAMPERS):
-        raise ParameterError("semi-active control needs an MR damper model with a command (bouc-wen, spencer or designed)",
+        raise ParameterError("semi-active control needs an MR damper model with a command "
+                             "(bouc-wen, spencer or designed)",
                              element=type(damper).__name__)
     if not np.isfinite(lag_s) or lag_s <= 0.0:
         raise ParameterError(f"must be positive, got {lag_s!r}", element="lag_s")
@@ -118,7 +120,8 @@ class CommandRecord:
             setattr(self, name, [])
 
     def arrays(self) -> dict[str, np.ndarray]:
-        """Each channel as a float array: t (s), demand (N), current (A), increment (N), relative velocity (m/s), total force (N)."""
+        """Each channel as a float array: t (s), demand (N), current (A), increment (N), relative velocity (m/s),
+        total force (N)."""
         return {name: np.asarray(getattr(self, name), dtype=float) for name in self.__dataclass_fields__}
 
     def fill(self, t: np.ndarray, channels: Mapping[str, np.ndarray]) -> None:
@@ -160,9 +163,9 @@ class MrActuator:
         """(command V, increment delivered N, force at 0 V N) for a wanted force increment (N,
         damper sign) in ``state``: the compiled inverse model, which holds for every MR model
         (Spencer's F(u) is rational in u, Bouc-Wen's affine)."""
-        volts, increment, _status, off = _k.mr_command(float(wanted_n), np.asarray(state, dtype=float), self.damper.kind,
-                                                    self.damper.vector(), self.max_current_a * self.volts_per_amp,
-                                                    self.max_force_n)
+        volts, increment, _status, off = _k.mr_command(float(wanted_n), np.asarray(state, dtype=float),
+                                                    self.damper.kind, self.damper.vector(),
+                                                    self.max_current_a * self.volts_per_amp, self.max_force_n)
         return volts, increment, off
 
     def current_for(self, demand_n: float, state: np.ndarray) -> tuple[float, float, float]:

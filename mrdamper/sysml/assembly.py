@@ -109,7 +109,8 @@ def _references(element: Element, constraints: dict[str, ConstraintBlock],
         for case in element.verified_by:
             yield Reference(case, eid, RelationKind.VERIFY, "verified_by")
         if element.criterion is not None:
-            yield Reference(eid, element.criterion.value, RelationKind.TRACE, "criterion.value", (("name", "criterion"),))
+            yield Reference(eid, element.criterion.value, RelationKind.TRACE, "criterion.value",
+                            (("name", "criterion"),))
     elif isinstance(element, Function):
         for child in element.how:
             yield Reference(eid, child, RelationKind.COMPOSITION, "how", (("name", child),))

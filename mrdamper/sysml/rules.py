@@ -263,11 +263,13 @@ def _criterion_producer(model: SystemModel) -> Iterator[tuple[str, str]]:
             continue
         producer = model.producer(req.criterion.value)
         verifiers = set(model.verified_by(req.id))
-        consumers = set(model.dataflow().successors(req.criterion.value)) if req.criterion.value in model.dataflow() else set()
+        consumers = (set(model.dataflow().successors(req.criterion.value)) if req.criterion.value in model.dataflow()
+                     else set())
         if producer is None and not consumers & verifiers:
             yield req.id, (f"criterion value {req.criterion.value} is neither computed nor used by a verifying "
                            "constraint or analysis")
-        elif producer is not None and verifiers and producer not in verifiers and not (model.upstream(req.criterion.value) & verifiers):
+        elif (producer is not None and verifiers and producer not in verifiers
+              and not (model.upstream(req.criterion.value) & verifiers)):
             yield req.id, f"criterion value {req.criterion.value} is computed by {producer}, not by its verifiers"
 
 

@@ -131,7 +131,8 @@ def test_magnetics_fem_adds_the_field_solution_beside_the_reluctance_results(cap
     assert block["mesh"] == {"elements": expected.elements, "dofs": expected.dofs}
     assert 0.0 < block["convergence"]["relative_change_on_refinement"] < 0.02
     # the field solution leaks and saturates: well below the linear network's 0.65 T at 1 A
-    assert block["gap_flux_density_T"] < doc["saturation"]["nonlinear_gap_flux_density_T"] * 1.2 < doc["magnetic"]["gap_flux_density_T"]
+    assert (block["gap_flux_density_T"] < doc["saturation"]["nonlinear_gap_flux_density_T"] * 1.2
+            < doc["magnetic"]["gap_flux_density_T"])
 
 
 def test_magnetics_fem_text_output_shows_the_fem_block(capsys):

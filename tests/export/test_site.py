@@ -193,7 +193,8 @@ def test_the_site_is_offline_and_the_same_bytes_run_to_run(springmass_run: Verif
 
 def test_diagram_boxes_link_to_their_requirement_block_and_case_pages(springmass_site: Path):
     req = (springmass_site / "diagram-req.html").read_text()
-    assert "<svg" in req and '<a href="requirement-REQ-T-001.html">' in req and '<a href="block-Oscillator.html">' in req
+    assert ("<svg" in req and '<a href="requirement-REQ-T-001.html">' in req
+            and '<a href="block-Oscillator.html">' in req)
     par = (springmass_site / "diagram-par.html").read_text()
     assert '<a href="case-PAR-FREQ.html">' in par and '<a href="block-Oscillator.html#v-Oscillator.mass">' in par
 

@@ -135,7 +135,8 @@ def test_a_variant_can_judge_the_on_state_circuit_by_the_field_solution(builtin_
         field["AN-MAG-2A.fem_gap_flux_density"].value, rel=1e-12)
     assert fast["PAR-FORCE-SAT-ON.force"].value == pytest.approx(fast["AN-MAG-2A.network_force"].value, rel=1e-12)
     # the network's steel densities are its links' section values, the FEM's its sections' means: within 5 %
-    assert field["PAR-FORCE-SAT-ON.steel_max"].value == pytest.approx(fast["PAR-FORCE-SAT-ON.steel_max"].value, rel=0.05)
+    assert field["PAR-FORCE-SAT-ON.steel_max"].value == pytest.approx(fast["PAR-FORCE-SAT-ON.steel_max"].value,
+                                                                      rel=0.05)
 
 
 def test_an_unknown_magnetics_choice_is_bad_input(builtin_copy, tmp_path, capsys):

@@ -38,8 +38,8 @@ def test_every_case_reads_its_road_from_a_road_block():
      "unknown element 'DamperModel.Pothole'"),
     ("constants: {duration: 60 s}\n    bindings: {damper", "constants: {duration: -5 s}\n    bindings: {damper",
      "duration: must be positive"),
-    ("constants: {duration: 60 s}\n    bindings: {damper", "constants: {duration: 60 s, dt: 90 s}\n    bindings: {damper",
-     "needs dt < duration"),
+    ("constants: {duration: 60 s}\n    bindings: {damper",
+     "constants: {duration: 60 s, dt: 90 s}\n    bindings: {damper", "needs dt < duration"),
 ])
 def test_a_bad_scenario_value_exits_2_naming_the_line_it_is_written_on(builtin_copy, tmp_path, capsys, old, new, words):
     root = builtin_copy
@@ -168,7 +168,8 @@ def test_the_optimized_design_keeps_the_package_its_requirement_states(builtin_c
     component = builtin_copy / "requirements" / "component.yaml"
     text = component.read_text()
     assert text.count('"PAR-ENVELOPE.outer_diameter <= 80 mm"') == 1
-    component.write_text(text.replace('"PAR-ENVELOPE.outer_diameter <= 80 mm"', '"PAR-ENVELOPE.outer_diameter <= 78 mm"'))
+    component.write_text(text.replace('"PAR-ENVELOPE.outer_diameter <= 80 mm"',
+                                      '"PAR-ENVELOPE.outer_diameter <= 78 mm"'))
     run = verify(builtin_copy, "optimized")
     diameter = run.evaluation.values["PAR-ENVELOPE.outer_diameter"].value
     assert 0.077 < diameter <= 0.078 + 1e-12  # m: the search was held to the new limit, and used it

@@ -54,7 +54,8 @@ def test_bouc_wen_evolution_uses_beta_times_xdot() -> None:
     x = np.zeros(integrators.STATE_SIZE)
     x[1], x[4] = -0.3, 0.1  # vs = -0.3 -> xdot = -0.3, y = 0.1
     out = np.zeros(integrators.STATE_SIZE)
-    integrators.derivative(x, 0.0, 0.0, 0.0, 0.0, np.array([2500.0, 320, 8e4, 5e5, 350, 15020]), bw.kind, bw.vector(), out)
+    integrators.derivative(x, 0.0, 0.0, 0.0, 0.0, np.array([2500.0, 320, 8e4, 5e5, 350, 15020]),
+                           bw.kind, bw.vector(), out)
     xd, y = -0.3, 0.1
     assert out[4] == pytest.approx(-2.0 * abs(xd) * y * abs(y) - 3.0 * xd * y**2 + 1.5 * xd)  # (2.13)
 

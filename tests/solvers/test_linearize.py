@@ -51,7 +51,8 @@ def test_linear_step_response_matches_the_nonlinear_one_at_small_amplitude() -> 
     nonlinear = quarter_car.simulate(
         quarter_car.QuarterCarParams(), dampers.BOUC_WEN_THESIS, road, duration_s=5.0, dt_s=1e-3
     )
-    t, zs, _ = step_response(reduced(linearize_bouc_wen()), PidGains(0.0, 0.0, 0.0), step_m=step, duration_s=5.0, dt_s=1e-3)
+    t, zs, _ = step_response(reduced(linearize_bouc_wen()), PidGains(0.0, 0.0, 0.0), step_m=step, duration_s=5.0,
+                             dt_s=1e-3)
     assert np.max(np.abs(nonlinear.zs - zs)) < 0.01 * step
 
 

@@ -12,7 +12,8 @@ from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, DESIGN_VARIABLES, Damper
 
 def test_pattern_search_finds_the_minimum_of_a_shifted_quadratic():
     target = np.array([0.3, -1.2, 2.0])
-    res = pattern_search.hooke_jeeves(lambda x: float(np.sum((x - target) ** 2)), [0, 0, 0], [-5] * 3, [5] * 3, min_step=1e-8)
+    res = pattern_search.hooke_jeeves(lambda x: float(np.sum((x - target) ** 2)), [0, 0, 0], [-5] * 3, [5] * 3,
+                                      min_step=1e-8)
     assert np.allclose(res.x, target, atol=1e-6)
     assert res.converged
 
@@ -134,7 +135,8 @@ def test_thesis_box_admits_no_unsaturated_design_meeting_the_force_window():
     # stays under it
     base = thesis_geometry()
     for x in [(0.021, 0.009, 0.012, 0.001, 0.007), (0.015, 0.009, 0.012, 0.001, 0.010)]:
-        on = valve.damper_force(base.with_design_vector(x), 2.0, 0.5, magnetic_model="nonlinear", fluid=calibrated_fluid())
+        on = valve.damper_force(base.with_design_vector(x), 2.0, 0.5, magnetic_model="nonlinear",
+                                fluid=calibrated_fluid())
         if on.magnetic.steel_max_flux_density_t <= 1.5:
             assert on.field_n <= bound.max_field_force_n
     search = opt.optimize(problem=opt.saturation_aware_problem(DEFAULT_BOUNDS_M), min_step=1e-3)

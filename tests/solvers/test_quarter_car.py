@@ -119,12 +119,14 @@ def test_closed_loop_rk4_matches_the_step_by_step_reference() -> None:
         return _ConstantForce(-300.0)
 
     fast = simulate(CAR, dampers.BOUC_WEN_THESIS, roads.StepRoad(), duration_s=1.0, controller=make())
-    ref = simulate(CAR, dampers.BOUC_WEN_THESIS, roads.StepRoad(), duration_s=1.0, dt_s=1e-2, controller=make(), method="reference")
+    ref = simulate(CAR, dampers.BOUC_WEN_THESIS, roads.StepRoad(), duration_s=1.0, dt_s=1e-2, controller=make(),
+                   method="reference")
     assert np.max(np.abs(fast.zs[::10] - ref.zs)) < 1e-5
 
 
 def test_a_batch_gives_each_variant_its_single_run_result() -> None:
-    cars = [QuarterCarParams(), QuarterCarParams(sprung_mass_kg=2000.0), QuarterCarParams(suspension_damping_ns_per_m=320.0)]
+    cars = [QuarterCarParams(), QuarterCarParams(sprung_mass_kg=2000.0),
+            QuarterCarParams(suspension_damping_ns_per_m=320.0)]
     road_list = [roads.StepRoad(), roads.UniformRoad(seed=2), roads.SineRoad()]
     batch = simulate_batch(cars, dampers.BOUC_WEN_THESIS, road_list, duration_s=2.0, record=("zs", "bouc_wen_y"))
     for i, (car, road) in enumerate(zip(cars, road_list, strict=True)):
@@ -136,8 +138,10 @@ def test_a_batch_gives_each_variant_its_single_run_result() -> None:
 def test_smoothing_width_of_the_bingham_sign_does_not_change_the_step_metrics() -> None:
     found = []
     for width in (1e-4, 1e-3):  # 0.1 mm/s and the default 1 mm/s
-        res = simulate(CAR, dampers.BinghamDamper(sign_width_m_per_s=width), roads.StepRoad(), duration_s=10.0, dt_s=1e-4)
-        found.append((metrics.overshoot_pct(res.zs, res.road, step_height_m=0.075), metrics.settling_time_s(res.t, res.zs, 0.075)))
+        res = simulate(CAR, dampers.BinghamDamper(sign_width_m_per_s=width), roads.StepRoad(), duration_s=10.0,
+                       dt_s=1e-4)
+        found.append((metrics.overshoot_pct(res.zs, res.road, step_height_m=0.075),
+                      metrics.settling_time_s(res.t, res.zs, 0.075)))
     (os_narrow, ts_narrow), (os_default, ts_default) = found
     assert os_default == pytest.approx(os_narrow, abs=1e-3)  # percentage points
     assert ts_default == pytest.approx(ts_narrow, rel=1e-3)

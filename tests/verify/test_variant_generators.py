@@ -50,7 +50,8 @@ def test_a_value_the_chain_states_after_the_generator_is_kept():
 @pytest.mark.parametrize(("generator", "words"), [
     (lambda read: {"Car.length": (read("Car.mas", "kg"), "m", "")}, "reads 'Car.mas'"),
     (lambda read: {"Car.length": (read("Car.mass", "V"), "m", "")}, "cannot convert"),
-    (lambda read: (_ for _ in ()).throw(ParameterError("must be positive", element="force")), "force: must be positive"),
+    (lambda read: (_ for _ in ()).throw(ParameterError("must be positive", element="force")),
+     "force: must be positive"),
 ])
 def test_a_generator_error_names_the_variant_file_and_line_and_the_generator(generator, words):
     with pytest.raises(MrdamperError) as err:

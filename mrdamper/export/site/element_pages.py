@@ -44,7 +44,8 @@ def _block_values(site: Site, block: Block) -> str:
     for value in block.values:
         vid = f"{block.id}.{value.name}"
         record = site.run.evaluation.value(vid)
-        shown = layout.quantity(record.value, record.unit) if record is not None else layout.quantity(value.default, value.unit)
+        shown = (layout.quantity(record.value, record.unit) if record is not None
+                 else layout.quantity(value.default, value.unit))
         bounds = f"[{value.bounds[0]:g}, {value.bounds[1]:g}]" if value.bounds else ""
         rows.append(_anchored(vid, [layout.ident(value.name), f'<td class="num">{shown}</td>',
                                     escape(f"{value.domain} {bounds}".strip()), escape(value.source or value.doc)]))
@@ -67,7 +68,8 @@ def block_page(site: Site, block_id: str) -> str:
             + layout.facts([("part of", site.ref(owner) if owner else ""),
                             ("parts", ", ".join(parts))])
             + f"<h2>Values</h2>{_block_values(site, block)}<h2>Ports</h2>{_block_ports(block)}"
-            + "<h2>Satisfies</h2>" + layout.bullet(site.named_ref(r) for r in _requirements_of(site, block_id, "satisfied_by"))
+            + "<h2>Satisfies</h2>"
+            + layout.bullet(site.named_ref(r) for r in _requirements_of(site, block_id, "satisfied_by"))
             + _affected(site, block_id))
     return site.page(block_id, body, links.ELEMENTS)
 
@@ -98,7 +100,8 @@ def _case_facts(site: Site, usage: ConstraintUsage) -> str:
     status = "" if result is None else escape(result.status.value + (f": {result.message}" if result.message else ""))
     return layout.facts([
         ("kind", "analysis case" if model.kind(usage.id) == "analysis" else "constraint usage"),
-        ("type", layout.ident(usage.type)), ("equation", escape(block.equation) if isinstance(block, ConstraintBlock) else ""),
+        ("type", layout.ident(usage.type)),
+        ("equation", escape(block.equation) if isinstance(block, ConstraintBlock) else ""),
         ("doc", escape(block.doc) if isinstance(block, Element) and block.doc else ""),
         ("owner", site.ref(usage.owner) if usage.owner else ""), ("evaluation", status)])
 
@@ -111,7 +114,8 @@ def case_page(site: Site, case_id: str) -> str:
     body = (f"<h1>{layout.ident(case_id)}</h1><p class=\"lead\">{escape(usage.label)}</p>"
             + _case_facts(site, usage)
             + f"<h2>Inputs</h2>{_inputs(site, case_id)}<h2>Outputs</h2>{_outputs(site, case_id)}"
-            + "<h2>Verifies</h2>" + layout.bullet(site.named_ref(r) for r in _requirements_of(site, case_id, "verified_by"))
+            + "<h2>Verifies</h2>"
+            + layout.bullet(site.named_ref(r) for r in _requirements_of(site, case_id, "verified_by"))
             + (f"<h2>Evidence</h2>{evidence_figures([evidence_path(case_id)])}" if plotted else "")
             + _affected(site, case_id))
     return site.page(case_id, body, links.ELEMENTS)
@@ -119,7 +123,8 @@ def case_page(site: Site, case_id: str) -> str:
 
 def elements_page(site: Site) -> str:
     """Every block and every case with a page, with what it satisfies or verifies."""
-    blocks = [[site.ref(b), escape(site.name(b)), f'<td class="num">{len(_requirements_of(site, b, "satisfied_by"))}</td>']
+    blocks = [[site.ref(b), escape(site.name(b)),
+               f'<td class="num">{len(_requirements_of(site, b, "satisfied_by"))}</td>']
               for b in site.links.pages("block")]
     cases = []
     for kind in ("usage", "analysis"):

@@ -90,7 +90,8 @@ def _blocks(text: str) -> Iterator[tuple[str, list[str]]]:
             kind = ("table" if line.lstrip().startswith("|") and i + 1 < len(lines) and _TABLE_RULE.match(lines[i + 1])
                     else "list" if re.match(r"^\s*[-*] ", line) else "paragraph")
             j = i + 1
-            while j < len(lines) and lines[j].strip() and not lines[j].startswith("```") and not _HEADING.match(lines[j]):
+            while (j < len(lines) and lines[j].strip() and not lines[j].startswith("```")
+                   and not _HEADING.match(lines[j])):
                 if kind == "paragraph" and (lines[j].lstrip().startswith("|") or re.match(r"^\s*[-*] ", lines[j])):
                     break
                 j += 1

@@ -23,8 +23,9 @@ def coverage_page(site: Site) -> str:
                  escape(f.message)] for f in findings if f.rule == rule_id]
         sections.append(f"<h2>{layout.ident(rule_id)} {escape(rule.name)}</h2>"
                         f'<p class="muted">{escape(rule.rationale)}</p>' + layout.table(["element", "finding"], rows))
-    lead = (f"{len(findings)} finding(s). They do not change a verdict; <code>mrdamper verify --strict</code> "
-            "fails on them.") if findings else "No coverage finding: every leaf is verified, every block and case is used."
+    lead = ((f"{len(findings)} finding(s). They do not change a verdict; <code>mrdamper verify --strict</code> "
+             "fails on them.") if findings
+            else "No coverage finding: every leaf is verified, every block and case is used.")
     body = f"<h1>Coverage</h1><p class=\"lead\">{lead}</p>" + "".join(sections)
     return site.page("Coverage", body, links.COVERAGE)
 
@@ -65,5 +66,6 @@ def reproduction_page(site: Site, reports: list[Path]) -> tuple[str, dict[str, P
         sections.append(f'<section id="{anchor}">{html}</section>')
     toc = "".join(f'<li><a href="#{links.safe(r.stem)}">{escape(r.name)}</a></li>' for r in reports)
     body = ("<h1>Thesis reproduction</h1><p class=\"lead\">The thesis figure beside ours, with the deviation, as "
-            f"<code>mrdamper reproduce</code> wrote them into <code>docs/</code>.</p><ul>{toc}</ul>" + "".join(sections))
+            f"<code>mrdamper reproduce</code> wrote them into <code>docs/</code>.</p><ul>{toc}</ul>"
+            + "".join(sections))
     return site.page("Reproduction", body, links.REPRODUCTION), figures.copies

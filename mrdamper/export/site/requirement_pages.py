@@ -28,7 +28,8 @@ def _margin(verdict: Verdict, text: str) -> str:
     """The margin text, in red when the requirement is not met by it."""
     if not text:
         return "—"
-    return f'<span class="short">{escape(text)}</span>' if verdict.margin is not None and verdict.margin < 0 else escape(text)
+    return (f'<span class="short">{escape(text)}</span>' if verdict.margin is not None and verdict.margin < 0
+            else escape(text))
 
 
 def _baseline_change(site: Site, verdict: Verdict) -> str:
@@ -61,7 +62,8 @@ def _summary(data: dict[str, Any]) -> str:
     chips = [(f"{s['total']} requirements", None), (f"{s['pass']}", "PASS"), (f"{s['fail']}", "FAIL"),
              (f"{s['error']}", "ERROR"), (f"{s['not_verified']}", "NOT-VERIFIED")]
     return '<div class="summary">' + "".join(
-        f"<span>{layout.badge(status) + ' ' if status else ''}{escape(text)}</span>" for text, status in chips) + "</div>"
+        f"<span>{layout.badge(status) + ' ' if status else ''}{escape(text)}</span>"
+        for text, status in chips) + "</div>"
 
 
 def _regressions(site: Site) -> str:

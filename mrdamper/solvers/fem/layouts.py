@@ -148,7 +148,8 @@ def coaxial_layout(core_radius_m: float, coil_outer_radius_m: float, return_radi
     """The cut through an infinitely long solenoid: ``core`` r < a, ``coil`` a < r < b, a
     ``return`` region b < r < c that carries the flux back (A = 0 at r = c); solve with
     ``open_sides=("bottom", "top")`` so that nothing depends on z."""
-    a, b = _checks.positive("core_radius_m", core_radius_m), _checks.positive("coil_outer_radius_m", coil_outer_radius_m)
+    a, b = (_checks.positive("core_radius_m", core_radius_m),
+            _checks.positive("coil_outer_radius_m", coil_outer_radius_m))
     c, h = _checks.positive("return_radius_m", return_radius_m), _checks.positive("height_m", height_m)
     return rectangular_layout(
         (0.0, a, b, c), (0.0, h), (("core",), ("coil",), ("return",)),

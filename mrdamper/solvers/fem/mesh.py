@@ -149,7 +149,8 @@ class RegionMesh:
         """Index of the element holding each point (m); a point on a mesh line gets either
         neighbour. A point outside the mesh raises :class:`ParameterError`."""
         r, z = np.asarray(r_m, dtype=float), np.asarray(z_m, dtype=float)
-        outside = (r < self.r_nodes_m[0]) | (r > self.r_nodes_m[-1]) | (z < self.z_nodes_m[0]) | (z > self.z_nodes_m[-1])
+        outside = ((r < self.r_nodes_m[0]) | (r > self.r_nodes_m[-1])
+                   | (z < self.z_nodes_m[0]) | (z > self.z_nodes_m[-1]))
         if np.any(outside | ~np.isfinite(r) | ~np.isfinite(z)):
             raise ParameterError("a point lies outside the mesh", element="points")
         ir = np.clip(np.searchsorted(self.r_nodes_m, r, side="right") - 1, 0, len(self.r_nodes_m) - 2)

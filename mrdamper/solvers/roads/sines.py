@@ -56,7 +56,8 @@ MIN_SPATIAL_FREQUENCY = Parameter(name="min_spatial_frequency", unit="1/m", defa
 MAX_SPATIAL_FREQUENCY = Parameter(name="max_spatial_frequency", unit="1/m", default=3.0, domain=POSITIVE,
                                   doc="highest spatial frequency synthesised, cycles/m")
 SPATIAL_RESOLUTION = Parameter(name="spatial_resolution", unit="1/m", default=0.002, domain=POSITIVE,
-                               doc="spacing of the spatial frequencies, cycles/m (the profile repeats after 1/spacing m)")
+                               doc="spacing of the spatial frequencies, cycles/m "
+                                   "(the profile repeats after 1/spacing m)")
 
 
 @dataclass(frozen=True, kw_only=True)

@@ -40,7 +40,8 @@ def test_at_low_current_the_field_is_linear_in_the_current(geometry):
 def test_at_low_current_the_fem_sits_within_the_stated_band_of_the_linear_network(geometry):
     fem = solve_axisymmetric(geometry, LOW_CURRENT_A, check_convergence=False)
     fluid = CarlsonFluid()  # the network with the curves' initial permeabilities (steel 1600)
-    network = magnetic.solve_linear(geometry, LOW_CURRENT_A, fluid_relative_permeability=fluid.initial_relative_permeability)
+    network = magnetic.solve_linear(geometry, LOW_CURRENT_A,
+                                    fluid_relative_permeability=fluid.initial_relative_permeability)
     ratio = fem.gap_flux_density_t / network.gap_flux_density_t
     print(f"low field: FEM {fem.gap_flux_density_t:.4e} T, linear network {network.gap_flux_density_t:.4e} T, "
           f"ratio {ratio:.3f}, leakage {fem.leakage_fraction:.3f}")
@@ -86,5 +87,6 @@ def test_the_force_is_the_valve_model_fed_by_the_field_solution(at_2a, geometry)
 def test_at_zero_current_there_is_no_field_and_the_force_is_the_viscous_one(geometry):
     zero = solve_axisymmetric(geometry, 0.0, check_convergence=False)
     assert zero.gap_flux_density_t == 0.0 and zero.steel_max_t == 0.0 and zero.field_force_n == 0.0
-    assert zero.force_on_n == pytest.approx(valve.damper_force(geometry, 0.0, 0.5, fluid=calibrated_fluid()).total_n, rel=1e-12)
+    assert zero.force_on_n == pytest.approx(valve.damper_force(geometry, 0.0, 0.5, fluid=calibrated_fluid()).total_n,
+                                            rel=1e-12)
     assert 0.05 < zero.leakage_fraction < 0.5  # the low-field limit

@@ -49,7 +49,8 @@ def test_a_current_outside_its_range_names_current_a(thesis, current):
 
 def test_other_bad_arguments_name_themselves(thesis):
     for kwargs, named in (({"refinement": 9}, "refinement"), ({"refinement": 1.5}, "refinement"),
-                          ({"cells_across_gap": 1}, "cells_across_gap"), ({"far_field_factor": 0.1}, "far_field_factor"),
+                          ({"cells_across_gap": 1}, "cells_across_gap"),
+                          ({"far_field_factor": 0.1}, "far_field_factor"),
                           ({"velocity_m_per_s": math.nan}, "velocity_m_per_s")):
         with pytest.raises(ParameterError) as err:
             solve_axisymmetric(thesis, 1.0, **kwargs)

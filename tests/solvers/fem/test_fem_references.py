@@ -32,7 +32,8 @@ def thick_solenoid_centre_field(inner_m: float, outer_m: float, length_m: float,
     winding: mu0 J (l/2) ln[(b + sqrt(b^2 + (l/2)^2)) / (a + sqrt(a^2 + (l/2)^2))]."""
     density = ampere_turns / ((outer_m - inner_m) * length_m)
     half = length_m / 2.0
-    return MU0 * density * half * math.log((outer_m + math.hypot(outer_m, half)) / (inner_m + math.hypot(inner_m, half)))
+    return MU0 * density * half * math.log((outer_m + math.hypot(outer_m, half))
+                                           / (inner_m + math.hypot(inner_m, half)))
 
 
 def test_the_field_inside_a_long_solenoid_is_mu0_n_i_over_l():
