@@ -15,10 +15,11 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
    below) against the same target, and by damper model and controller;
 2. the throughput of a local Dask cluster of 1 and of 2 worker processes, started as
    ``mrdamper robust`` starts them (:func:`mrdamper.robust.executors.local_cluster`; workers loaded
-   and the nominal design evaluated before the clock starts, the start-up printed apart), the
-   best of ``K`` runs on the same cluster, and their ratio (target >= 1.7), with the workers' CPU
-   time as a share of their cores' wall time and their CPU time a sample (what the ratio is made
-   of);
+   and the nominal design evaluated before the clock starts, the start-up printed apart), both
+   clusters up at once and their ``K`` runs alternating, so that the machine's changes of speed
+   fall on both; the best run of each and their ratio, and the median ratio of the runs paired
+   in time (target >= 1.7), with the workers' CPU time as a share of their cores' wall time and
+   their CPU time a sample (what the ratio is made of);
 3. the time 1,000 samples of every requirement take on 2 workers (target <= 5 min): measured
    with ``--full``, otherwise projected from the 2-worker throughput.
 
@@ -193,29 +194,47 @@ def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
               f"({1e9 * seconds / k_steps:.0f} ns a step, {n / count:.1f} calls)")
 
 
-def throughput(workers: int, count: int, repeat: int = 1) -> float:
-    """Samples per second of the local cluster of ``workers`` processes ``mrdamper robust`` starts
-    (start-up excluded), the best of ``repeat`` runs of the same ``count`` samples."""
+def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
+    """Samples per second of local clusters of 1 and of 2 worker processes, started as ``mrdamper
+    robust`` starts them (start-up excluded): the best of ``repeat`` runs each, of ``count`` samples
+    a worker, and the median ratio of the runs paired in time. Both clusters are up at once and
+    their runs alternate (1 worker, 2 workers, 1 worker, ...), so that a change of the shared
+    machine's speed during the benchmark falls on both sides of each pair rather than on one of
+    them. Returns (1-worker best, 2-worker best, median paired ratio)."""
+    import contextlib  # noqa: PLC0415
+
     import distributed  # noqa: PLC0415
 
-    study, inputs = _samples(count)
-    tasks = batches(None, None, study, inputs)
-    started = time.perf_counter()
-    with local_cluster(workers) as cluster, distributed.Client(cluster) as client:
-        client.run(prepare_worker, None, None, study.paths, study.held)
-        ready = time.perf_counter()
-        pids = list(client.run(os.getpid).values())
-        runs = []
+    plans = {workers: _samples(workers * count) for workers in (1, 2)}
+    with contextlib.ExitStack() as stack:
+        clusters = {}
+        for workers, (study, _inputs) in plans.items():
+            started = time.perf_counter()
+            cluster = stack.enter_context(local_cluster(workers))
+            client = stack.enter_context(distributed.Client(cluster))
+            client.run(prepare_worker, None, None, study.paths, study.held)
+            clusters[workers] = (cluster.scheduler_address, list(client.run(os.getpid).values()),
+                                 time.perf_counter() - started)
+        runs: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
         for _ in range(repeat):
-            cpu_before, begun = _cpu_seconds(pids), time.perf_counter()
-            run_batches(tasks, scheduler=cluster.scheduler_address)
-            runs.append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before))
-    seconds, cpu = min(runs)
-    print(f"{workers} worker(s): {count} samples in {seconds:.1f} s = {count / seconds:.3f} samples/s, best of "
-          f"{repeat} ({', '.join(f'{count / r:.3f}' for r, _ in runs)}) (start-up and nominal evaluation "
-          f"{ready - started:.1f} s); in the best run the workers' CPU time was {100 * cpu / seconds / workers:.0f} % "
-          f"of their cores' wall time (all their threads), {1e3 * cpu / count:.0f} ms a sample")
-    return count / seconds
+            for workers, (study, inputs) in plans.items():
+                address, pids, _ = clusters[workers]
+                tasks = batches(None, None, study, inputs)
+                cpu_before, begun = _cpu_seconds(pids), time.perf_counter()
+                run_batches(tasks, scheduler=address)
+                runs[workers].append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before))
+    best = {}
+    for workers, timed in runs.items():
+        samples = workers * count
+        seconds, cpu = min(timed)
+        best[workers] = samples / seconds
+        print(f"{workers} worker(s): {samples} samples in {seconds:.1f} s = {best[workers]:.3f} samples/s, best of "
+              f"{repeat} ({', '.join(f'{samples / r:.3f}' for r, _ in timed)}) (start-up and nominal evaluation "
+              f"{clusters[workers][2]:.1f} s); in the best run the workers' CPU time was "
+              f"{100 * cpu / seconds / workers:.0f} % of their cores' wall time (all their threads), "
+              f"{1e3 * cpu / samples:.0f} ms a sample")
+    paired = [2 * one / two for (one, _), (two, _) in zip(runs[1], runs[2], strict=True)]
+    return best[1], best[2], statistics.median(paired)
 
 
 def _cpu_seconds(pids: list[int]) -> float:
@@ -240,9 +259,9 @@ def main() -> None:
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()
     per_sample_cost(args.per_sample, args.repeat)
-    one = throughput(1, args.per_worker, args.repeat)
-    two = throughput(2, 2 * args.per_worker, args.repeat)
-    print(f"2 workers / 1 worker: {two / one:.2f} x (target >= {TARGET_SPEEDUP})")
+    one, two, paired = throughputs(args.per_worker, args.repeat)
+    print(f"2 workers / 1 worker: {two / one:.2f} x the best runs, {paired:.2f} x the median of the "
+          f"{args.repeat} runs paired in time (target >= {TARGET_SPEEDUP})")
     if args.full:
         started = time.perf_counter()
         run_study(samples=TARGET_SAMPLES, workers=2)
