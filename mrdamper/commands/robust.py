@@ -16,7 +16,8 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="robustness study YAML (default: <project>/robustness/default.yaml)")
     parser.add_argument("--samples", type=int, default=None,
                         help="model evaluations (default: the study's plan); a sobol plan uses N (d + 2) of "
-                        "them for d inputs, N the largest power of two that fits")
+                        "them for d inputs, N the largest power of two that fits and at least the N its inputs "
+                        "need (64 for the default study's 9: 704 evaluations)")
     parser.add_argument("--seed", type=int, default=None, help="seed of the sampling plan (default: the study's)")
     parser.add_argument("--plan", default=None, choices=("monte-carlo", "latin-hypercube", "sobol"),
                         help="sampling method (default: the study's; sobol gives Sobol' indices)")

@@ -122,9 +122,10 @@ class BatchTask:
 class BatchResult:
     """Per sample and requirement (columns in id order): status code, value and margin in the
     criterion's unit (NaN when there is none); the first message of each requirement that did not
-    pass or fail (an ERROR or NOT-VERIFIED), with its sample index; and per node whose batch
-    function failed as a whole (its samples then ran one by one), the first sample it failed on
-    and why (``NodeResult.batch_fallback``)."""
+    pass or fail (an ERROR or NOT-VERIFIED), with its sample index; per node whose batch function
+    failed as a whole (its samples then ran one by one), the first sample it failed on and why
+    (``NodeResult.batch_fallback``); and the first ERROR message of each requirement that had one
+    (``errors``: a NOT-VERIFIED message in an earlier sample is no error)."""
 
     start: int
     statuses: np.ndarray  # int8 (n, r)
@@ -132,6 +133,7 @@ class BatchResult:
     margins: np.ndarray  # float (n, r)
     messages: dict[str, tuple[int, str]]
     fallbacks: dict[str, tuple[int, str]] = field(default_factory=dict)
+    errors: dict[str, tuple[int, str]] = field(default_factory=dict)
 
 
 @functools.lru_cache(maxsize=4)
@@ -230,6 +232,7 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
     values = np.full((n, r), np.nan)
     margins = np.full((n, r), np.nan)
     messages: dict[str, tuple[int, str]] = {}
+    errors: dict[str, tuple[int, str]] = {}
     samples = [{p: float(v) for p, v in zip(task.paths, row, strict=True)} for row in task.values]
     evaluator = Evaluator(cache=SampleCache(ready.nominal.cache), keep_series=False)  # type: ignore[arg-type]
     evaluations = evaluator.evaluate_batch(ready.model, samples, reference=ready.reference)
@@ -244,7 +247,9 @@ def evaluate_batch(task: BatchTask) -> BatchResult:
         for verdict in verdicts:
             if verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and verdict.id not in messages:
                 messages[verdict.id] = (task.start + row, verdict.message)
-    return BatchResult(task.start, statuses, values, margins, messages, fallbacks)
+            if verdict.status is Status.ERROR and verdict.id not in errors:
+                errors[verdict.id] = (task.start + row, verdict.message)
+    return BatchResult(task.start, statuses, values, margins, messages, fallbacks, errors)
 
 
 __all__ = ["STATUS_CODES", "BatchResult", "BatchTask", "Nominal", "Prepared", "ResultStore", "SampleCache",

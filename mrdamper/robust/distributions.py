@@ -208,22 +208,34 @@ class CoilHeating:
         rise = self.rise_high_k - (self.rise_high_k - self.rise_low_k) * np.asarray(u, float)  # increasing in u
         return self.nominal / (1.0 + self.coefficient_per_k * rise)
 
+    def _spread(self) -> tuple[float, float]:
+        """(I_nom / (1 + alpha dT_low), r = alpha (dT_high - dT_low) / (1 + alpha dT_low)): the current
+        is the first over 1 + r v with v uniform in [0, 1]."""
+        a, lo, hi = self.coefficient_per_k, self.rise_low_k, self.rise_high_k
+        base = 1.0 + a * lo
+        return self.nominal / base, a * (hi - lo) / base
+
     def mean(self) -> float:
         """E[I] = I_nom ln((1 + alpha dT_high) / (1 + alpha dT_low)) / (alpha (dT_high - dT_low)),
-        in the unit of ``nominal`` (I_nom / (1 + alpha dT) for a fixed rise)."""
-        a, lo, hi = self.coefficient_per_k, self.rise_low_k, self.rise_high_k
-        if hi == lo:
-            return self.nominal / (1.0 + a * lo)
-        return self.nominal * math.log((1.0 + a * hi) / (1.0 + a * lo)) / (a * (hi - lo))
+        in the unit of ``nominal`` (I_nom / (1 + alpha dT) for a fixed rise), as log1p(r) / r, which
+        keeps its digits for a narrow rise band."""
+        coldest, r = self._spread()
+        return coldest if r == 0.0 else coldest * math.log1p(r) / r
 
     def std(self) -> float:
-        """Standard deviation of I from E[I^2] - E[I]^2 over the uniform rise, in the unit of ``nominal``
-        (0 for a fixed rise)."""
-        a, lo, hi = self.coefficient_per_k, self.rise_low_k, self.rise_high_k
-        if hi == lo:
+        """Standard deviation of I over the uniform rise, in the unit of ``nominal`` (0 for a fixed
+        rise): Var[1 / (1 + r v)] = 1 / (1 + r) - (log1p(r) / r)^2, or for r < 0.01, where that
+        difference would lose the digits of a narrow band, 16-point Gauss-Legendre quadrature of the
+        centred g = -r v / (1 + r v) (1 / (1 + r v) - 1, exact to rounding there)."""
+        coldest, r = self._spread()
+        if r == 0.0:
             return 0.0
-        second = self.nominal**2 / (a * (hi - lo)) * (1.0 / (1.0 + a * lo) - 1.0 / (1.0 + a * hi))
-        return math.sqrt(max(0.0, second - self.mean() ** 2))
+        if r >= 0.01:
+            return coldest * math.sqrt(max(0.0, 1.0 / (1.0 + r) - (math.log1p(r) / r) ** 2))
+        nodes, weights = np.polynomial.legendre.leggauss(16)
+        v, w = 0.5 * (nodes + 1.0), 0.5 * weights
+        g = -r * v / (1.0 + r * v)
+        return coldest * math.sqrt(float(np.sum(w * (g - np.sum(w * g)) ** 2)))
 
     def parameters(self) -> dict[str, float]:
         """``nominal`` (its unit), ``coefficient_per_K`` (1/K) and the rise bounds in K."""

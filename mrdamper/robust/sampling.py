@@ -20,6 +20,7 @@ carrying the shared part.
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -48,12 +49,46 @@ class UnitDesign:
     base: int | None = None  # N of a Sobol' design
 
 
+#: Scrambles that :func:`smallest_sobol_base` looks at, and the spread of a pair's correlation
+#: over them, in units of 1/sqrt(N) (about 1 for independent columns), it lets pass.
+_BASE_SCRAMBLES = 32
+_BASE_SPREAD = 3.0
+
+
+@functools.lru_cache(maxsize=64)
+def smallest_sobol_base(dims: int) -> int:
+    """The smallest N (a power of two, at least 16) at which no two of the 2 ``dims`` dimensions of
+    the scrambled Sobol' sequence behind a Saltelli design (A's and B's columns) move together.
+
+    With too few points of a high-dimensional Sobol' sequence, some pairs of its dimensions are
+    nearly collinear for every scramble (correlation about +/-0.8 with a random sign: over 9
+    inputs at N = 32, A's piston radius with B's gap, B's wall with B's coil current). The
+    cross-sampling estimators assume A and B independent, so the indices of such a design are
+    wrong by up to their own size, and its counted rows do not have the joint law. The check is
+    the standard deviation, over fixed scrambles, of each pair's sample correlation: at most
+    :data:`_BASE_SPREAD` / sqrt(N); independent columns give about 1 / sqrt(N). It needs no seed
+    of the study, so the smallest N depends on ``dims`` alone. Below 16 points the test says
+    nothing (a correlation's spread cannot exceed 1 = 3 / sqrt(9)), and so few are too few anyway."""
+    columns = 2 * dims
+    base = 16
+    while True:
+        correlations = np.array([np.corrcoef(qmc.Sobol(d=columns, scramble=True, rng=k).random(base).T)
+                                 for k in range(_BASE_SCRAMBLES)])
+        if correlations.std(axis=0).max() <= _BASE_SPREAD / np.sqrt(base):
+            return base
+        base *= 2
+
+
 def sobol_base(samples: int, dims: int) -> int:
-    """N of a Sobol' design: the largest power of two with N (dims + 2) <= samples."""
+    """N of a Sobol' design: the largest power of two with N (dims + 2) <= samples, at least
+    :func:`smallest_sobol_base` (ParameterError, naming the samples needed, when it does not fit)."""
     per_base = dims + 2
-    if samples < 2 * per_base:
-        raise ParameterError(f"a Sobol' plan over {dims} inputs needs at least {2 * per_base} samples "
-                             f"(2 (d + 2)), got {samples}", element="samples")
+    smallest = smallest_sobol_base(dims)
+    if samples < smallest * per_base:
+        raise ParameterError(f"a Sobol' plan over {dims} inputs needs at least {smallest * per_base} samples "
+                             f"(N (d + 2) with N >= {smallest}: with fewer points, pairs of its Sobol' sequence's "
+                             f"dimensions are nearly collinear and the indices come out wrong), got {samples}",
+                             element="samples")
     return 1 << int(np.floor(np.log2(samples // per_base)))
 
 

@@ -39,7 +39,8 @@ class StudyResult:
     ``margins`` (n, r) in each criterion's unit (NaN when there is none), columns in
     requirement id order; ``messages`` the first ERROR/NOT-VERIFIED message of a requirement;
     ``fallbacks`` per node whose batch function failed as a whole, the first sample and why (its
-    samples ran one by one: the same verdicts, at the cost of the batching).
+    samples ran one by one: the same verdicts, at the cost of the batching); ``errors`` the first
+    ERROR message of each requirement that had one.
     """
 
     study: Study
@@ -55,6 +56,7 @@ class StudyResult:
     where: str
     seconds: float
     fallbacks: dict[str, tuple[int, str]] = field(default_factory=dict)
+    errors: dict[str, tuple[int, str]] = field(default_factory=dict)
 
     @property
     def requirement_ids(self) -> list[str]:
@@ -123,7 +125,7 @@ def run_study(root: Path | None = None, variant: str | None = None, *, study_fil
     statuses, values, margins, messages = join(results, inputs.shape[0], len(base.requirement_ids))
     return StudyResult(study, base, marginals, centre, design, inputs, statuses, values, margins, messages,
                        describe(scheduler, workers), time.perf_counter() - started,
-                       _first([r.fallbacks for r in results]))
+                       _first([r.fallbacks for r in results]), _first([r.errors for r in results]))
 
 
 __all__ = ["StudyResult", "batches", "draw_inputs", "join", "run_study"]

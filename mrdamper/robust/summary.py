@@ -7,8 +7,10 @@ margin (criterion units), the probability target and whether it is met (the Wils
 reaches it) with the fewest samples that could show it (all of them passing), and the input that
 drives the requirement most. The statistics use the independent
 samples (every sample, or the A and B rows of a Sobol' design); the Sobol' indices use every row.
-The sensitivity is computed on the margin when every sample has a finite one, otherwise on the
-pass indicator (1 PASS, 0 otherwise), and the data say which. The input of the largest index is
+The sensitivity is computed on the margin when it tells PASS from the rest (the requirement's
+own criterion holds in exactly the evaluations that pass: not so for a parent whose derived
+requirement fails under it) and every evaluation has one (finite on a Sobol' plan), otherwise on
+the pass indicator (1 PASS, 0 otherwise), and the data say which. The input of the largest index is
 ``strongest``; it is the ``driver`` only when its ``rule`` holds: on rank correlations, the
 permutation test of the largest |rho| over the inputs gives p below :data:`SIGNIFICANCE`; on
 Sobol' indices, the largest total index's 95 % bootstrap interval lies above 0 (a check of that
@@ -59,11 +61,25 @@ def target_status(target: float | None, p_pass: float, lower: float) -> str | No
     return MISSED if p_pass < target else UNPROVEN
 
 
-def _sensitivity(result: StudyResult, column: int) -> dict[str, Any]:
-    """The driver of one requirement and every input's index (module docstring)."""
+def _margin_tells_pass(result: StudyResult, column: int, requirement: Requirement) -> bool:
+    """Whether the requirement's own criterion holds in exactly the evaluations that PASS (each
+    with a value): then its margin ranks the samples as its verdict does. A parent's margin is its
+    own criterion's, which says nothing of a derived requirement failing under it."""
+    values = result.values[:, column]
+    if requirement.criterion is None or np.any(np.isnan(values)):
+        return False
+    met = np.array([criteria.meets(requirement.criterion, float(v)) for v in values], dtype=bool)
+    return bool(np.array_equal(met, result.statuses[:, column] == _PASS))
+
+
+def _sensitivity(result: StudyResult, column: int, margin_tells_pass: bool) -> dict[str, Any]:
+    """The driver of one requirement and every input's index (module docstring). The margin is the
+    output when it tells PASS from the rest and every evaluation has one (finite on a Sobol' plan,
+    whose variances need it; a rank correlation puts +/-inf at its end), else the pass indicator."""
     rows = result.design.independent
     margin = result.margins[:, column]
-    use_margin = bool(np.all(np.isfinite(margin)))
+    usable = np.isfinite(margin) if result.design.method == "sobol" else ~np.isnan(margin)
+    use_margin = margin_tells_pass and bool(np.all(usable))
     output = margin if use_margin else (result.statuses[:, column] == _PASS).astype(float)
     on = "margin" if use_margin else "pass"
     paths = result.study.paths
@@ -124,7 +140,7 @@ def _requirement(result: StudyResult, column: int, verdict: Verdict, requirement
         "value_quantiles": estimators.quantiles(values), "margin_quantiles": estimators.quantiles(margins),
         "infinite_values": {"negative": int(np.sum(values == -np.inf)), "positive": int(np.sum(values == np.inf))},
         "histogram": estimators.histogram(values),
-        "sensitivity": _sensitivity(result, column),
+        "sensitivity": _sensitivity(result, column, _margin_tells_pass(result, column, requirement)),
         "message": None if message is None else {"sample": message[0], "text": message[1]},
     }
 
@@ -150,12 +166,13 @@ def _relative(file: str, root: Path) -> str:
     return str(path.relative_to(root)) if path.is_relative_to(root) else str(path)
 
 
-def _first_error(rows: list[dict[str, Any]], erring: set[str]) -> dict[str, Any] | None:
-    """The earliest message of a requirement with an ERROR in some evaluation (``erring``: on a
-    Sobol' plan an AB row too, which its ``errors`` does not count), and whose: a requirement judged
-    on its own value before one whose message only names its derived requirements."""
-    found = [(r["message"]["sample"], bool(r["children"]), r["id"], r["message"]["text"])
-             for r in rows if r["id"] in erring and r["message"]]
+def _first_error(result: StudyResult) -> dict[str, Any] | None:
+    """The earliest ERROR message of any requirement in any evaluation (on a Sobol' plan an AB row
+    too, which a row's ``errors`` does not count), and whose: a requirement judged on its own value
+    before one whose message only names its derived requirements. A NOT-VERIFIED message is no
+    error, however early."""
+    parents = {v.id for v in result.nominal.verdicts if v.children}
+    found = [(sample, rid in parents, rid, text) for rid, (sample, text) in result.errors.items()]
     if not found:
         return None
     sample, _, rid, text = min(found)
@@ -169,8 +186,6 @@ def build(result: StudyResult) -> dict[str, Any]:
     rows = [_requirement(result, j, v, requirements[v.id]) for j, v in enumerate(result.nominal.verdicts)]
     plan = result.study.plan
     targeted = [r for r in rows if r["target"] is not None]
-    erring = np.any(result.statuses == _ERROR, axis=0)
-    erring_ids = {rid for rid, erred in zip(result.requirement_ids, erring, strict=True) if erred}
     return {
         "project": project.name, "variant": project.variant, "study": result.study.name,
         "study_file": _relative(result.study.file, project.root), "doc": result.study.doc,
@@ -184,7 +199,7 @@ def build(result: StudyResult) -> dict[str, Any]:
                             for node, (index, reason) in sorted(result.fallbacks.items())],
         "summary": {"requirements": len(rows), "targets": len(targeted),
                     "samples_with_errors": int(np.sum(np.any(result.statuses == _ERROR, axis=1))),
-                    "first_error": _first_error(rows, erring_ids),
+                    "first_error": _first_error(result),
                     "met": sum(r["target_status"] == MET for r in targeted),
                     "missed": sum(r["target_status"] == MISSED for r in targeted),
                     "unproven": sum(r["target_status"] == UNPROVEN for r in targeted)},

@@ -106,6 +106,15 @@ targets:
   REQ-L-002: 0.95
 """
 
+#: x and a delay that is negative (PAR-LINE raises: an ERROR) in about half of the samples
+_ERRING_STUDY = """
+study: default
+plan: {method: monte-carlo, samples: %d, seed: %d, batch: %d}
+inputs:
+  Part.x: {distribution: normal, sigma: 1 mm, source: test}
+  Part.delay: {distribution: uniform, low: -1 ms, high: 1 ms, source: test}
+"""
+
 VARIANTS = {
     "base.yaml": "variant: base\ndoc: the model's values\ndefault: true\n",
     "slow.yaml": "variant: slow\ndoc: PAR-LINE sleeps\nvalues:\n  Part.delay: {value: 0.05 s, source: test}\n",
@@ -136,3 +145,10 @@ def _write_study(root: Path, text: str, name: str = "default.yaml") -> Path:
 def write_study() -> Callable[..., Path]:
     """``write_study(root, text, name="default.yaml")``: replace or add a study of a project."""
     return _write_study
+
+
+@pytest.fixture
+def write_erring_study() -> Callable[..., Path]:
+    """``write_erring_study(root, samples, seed, batch)``: a Monte Carlo study of x and of a delay
+    that is negative (PAR-LINE raises: an ERROR of the sample) in about half of the samples."""
+    return lambda root, samples, seed, batch: _write_study(root, _ERRING_STUDY % (samples, seed, batch))

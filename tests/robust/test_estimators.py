@@ -113,6 +113,18 @@ def test_sobol_indices_of_a_linear_function_are_its_variance_shares() -> None:
     assert found["ST"] == pytest.approx([0.2, 0.8], abs=0.03)
 
 
+@pytest.mark.parametrize("seed", [20240613, 1, 2])
+def test_sobol_indices_over_nine_inputs_at_the_smallest_base_are_the_variance_shares(seed: int) -> None:
+    # y = x4 + x5 of nine uniform inputs: S1 = ST = 1/2 for x4 and x5; at N = 32 (refused now) S1
+    # of x4 ranged over [-0.09, 1.15] across seeds and its interval held 1/2 in 30 of 100 (a
+    # review's finding); at 64 the intervals held it in 40 of 40 seeds (a one-off script)
+    design = sampling.unit_design("sobol", sampling.smallest_sobol_base(9) * 11, 9, seed=seed)
+    found = estimators.sobol_indices(design.points[:, 4] + design.points[:, 5], 9, seed=seed)
+    for index in ("S1", "ST"):
+        for i in (4, 5):
+            assert abs(found[index][i] - 0.5) <= found[f"{index}_conf"][i], (index, i, found)
+
+
 @pytest.mark.parametrize("seed", [0, 1, 20240613])
 def test_sobol_intervals_are_the_same_for_the_same_seed_zero_included(seed: int) -> None:
     # SALib seeds its bootstrap only for a truthy seed; seed 0 drew from NumPy's global state

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import decimal
 import math
 
 import numpy as np
@@ -55,11 +56,28 @@ def test_coil_heating_current_falls_with_the_copper_resistance() -> None:
     assert law.std() == pytest.approx(math.sqrt(second - mean**2))
 
 
+@pytest.mark.parametrize(("low", "high"), [(20.0, 20.1), (20.0, 20.001), (20.0, 20.00001), (0.0, 1e-7),
+                                           (0.0, 2.5), (0.0, 2.6), (0.0, 1000.0)])
+def test_coil_heating_keeps_its_mean_and_spread_on_a_narrow_rise_band(low: float, high: float) -> None:
+    # the closed forms at 60 digits (in floats E[I^2] - E[I]^2 cancels: a review found std 0 at a
+    # 0.001 K band and 6800 x too large at 1e-5 K); 2.5-2.6 K is either side of r = 0.01
+    law = dist.CoilHeating(2.0, 0.00393, low, high)
+    with decimal.localcontext() as context:
+        context.prec = 60
+        a, lo, hi = decimal.Decimal(0.00393), decimal.Decimal(low), decimal.Decimal(high)
+        cold, warm = 1 + a * lo, 1 + a * hi
+        mean = 2 * (warm / cold).ln() / (a * (hi - lo))
+        std = (4 / (cold * warm) - mean * mean).sqrt()
+    assert law.mean() == pytest.approx(float(mean), rel=1e-14)
+    assert law.std() == pytest.approx(float(std), rel=1e-9)
+    assert law.mean() < 2.0
+
+
 @pytest.mark.parametrize("method", sampling.PLANS)
 def test_every_plan_gives_points_inside_the_open_cube(method: str) -> None:
-    design = sampling.unit_design(method, 64, 3, seed=2)
+    design = sampling.unit_design(method, 80, 3, seed=2)
     assert design.points.min() > 0.0 and design.points.max() < 1.0
-    assert np.array_equal(design.points, sampling.unit_design(method, 64, 3, seed=2).points)
+    assert np.array_equal(design.points, sampling.unit_design(method, 80, 3, seed=2).points)
 
 
 def test_latin_hypercube_puts_one_point_in_each_stratum() -> None:
@@ -72,8 +90,27 @@ def test_sobol_design_uses_a_power_of_two_base_and_marks_its_a_and_b_rows() -> N
     design = sampling.unit_design("sobol", 100, 3, seed=1)  # d + 2 = 5: N = 16 -> 80 rows
     assert design.base == 16 and design.points.shape == (80, 3)
     assert design.independent.tolist()[:4] == [0, 4, 5, 9]
-    with pytest.raises(ParameterError, match="at least 10"):
-        sampling.unit_design("sobol", 9, 3, seed=1)
+    with pytest.raises(ParameterError, match=r"at least 80 samples \(N \(d \+ 2\) with N >= 16"):
+        sampling.unit_design("sobol", 79, 3, seed=1)
+
+
+@pytest.mark.parametrize(("dims", "smallest"), [(3, 16), (9, 64), (12, 256)])
+def test_a_sobol_design_is_refused_below_the_base_its_dimensions_need(dims: int, smallest: int) -> None:
+    assert sampling.smallest_sobol_base(dims) == smallest
+    assert sampling.unit_design("sobol", smallest * (dims + 2), dims, seed=3).base == smallest
+    with pytest.raises(ParameterError, match=f"at least {smallest * (dims + 2)} samples"):
+        sampling.unit_design("sobol", smallest * (dims + 2) - 1, dims, seed=3)
+
+
+def test_below_that_base_a_pair_of_the_sequence_moves_together_whatever_the_scramble() -> None:
+    # 9 inputs at N = 32 (the default study's 400 samples before): B's 5th and 9th columns of the
+    # 18-dimensional scrambled Sobol' sequence correlate at about +/-0.8 for every seed
+    found = [np.corrcoef(stats.qmc.Sobol(d=18, scramble=True, rng=seed).random(32)[:, [13, 17]].T)[0, 1]
+             for seed in range(8)]
+    assert min(abs(r) for r in found) > 0.5, found
+    at_64 = [np.corrcoef(stats.qmc.Sobol(d=18, scramble=True, rng=seed).random(64)[:, [13, 17]].T)[0, 1]
+             for seed in range(8)]
+    assert max(abs(r) for r in at_64) < 0.5, at_64
 
 
 def test_gaussian_copula_gives_the_asked_correlation_of_normal_marginals() -> None:

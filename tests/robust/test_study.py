@@ -121,14 +121,8 @@ def test_holding_the_producer_of_a_sampled_value_is_refused(linear_project: Path
     assert "did you mean 'PAR-WEIGHT'" in rendered[1]
 
 
-def test_an_error_in_a_sample_is_counted_and_never_passes(linear_project: Path, write_study) -> None:
-    write_study(linear_project, """
-        study: default
-        plan: {method: monte-carlo, samples: 200, seed: 3, batch: 50}
-        inputs:
-          Part.x: {distribution: normal, sigma: 1 mm, source: test}
-          Part.delay: {distribution: uniform, low: -1 ms, high: 1 ms, source: test}
-    """)
+def test_an_error_in_a_sample_is_counted_and_never_passes(linear_project: Path, write_erring_study) -> None:
+    write_erring_study(linear_project, 200, 3, 50)
     result = run_study(linear_project, scheduler="serial")
     line = _row(summary.build(result), "REQ-L-001")
     negative = int(np.sum(result.inputs[:, 1] < 0.0))
@@ -149,7 +143,7 @@ def test_an_error_in_an_ab_row_of_a_sobol_plan_is_still_the_first_error(linear_p
     ab_row = int(np.setdiff1d(np.arange(result.statuses.shape[0]), counted)[0])
     column = result.requirement_ids.index("REQ-L-002")
     result.statuses[ab_row, column] = 2  # ERROR in a row that P(PASS) does not count
-    result.messages["REQ-L-002"] = (ab_row, "a failure of an AB row")
+    result.messages["REQ-L-002"] = result.errors["REQ-L-002"] = (ab_row, "a failure of an AB row")
     data = summary.build(result)
     assert _row(data, "REQ-L-002")["errors"] == 0  # the counted samples had none
     assert data["summary"]["samples_with_errors"] == 1  # every evaluation
