@@ -215,25 +215,28 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
             client.run(prepare_worker, None, None, study.paths, study.held)
             clusters[workers] = (cluster.scheduler_address, list(client.run(os.getpid).values()),
                                  time.perf_counter() - started)
-        runs: dict[int, list[tuple[float, float]]] = {1: [], 2: []}
+        runs: dict[int, list[tuple[float, float, float]]] = {1: [], 2: []}
         for _ in range(repeat):
             for workers, (study, inputs) in plans.items():
                 address, pids, _ = clusters[workers]
+                others = [os.getpid(), *clusters[3 - workers][1]]  # the client, both schedulers, the idle cluster
                 tasks = batches(None, None, study, inputs)
-                cpu_before, begun = _cpu_seconds(pids), time.perf_counter()
+                cpu_before, rest_before, begun = _cpu_seconds(pids), _cpu_seconds(others), time.perf_counter()
                 run_batches(tasks, scheduler=address)
-                runs[workers].append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before))
+                runs[workers].append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before,
+                                      _cpu_seconds(others) - rest_before))
     best = {}
     for workers, timed in runs.items():
         samples = workers * count
-        seconds, cpu = min(timed)
+        seconds, cpu, rest = min(timed)
         best[workers] = samples / seconds
         print(f"{workers} worker(s): {samples} samples in {seconds:.1f} s = {best[workers]:.3f} samples/s, best of "
-              f"{repeat} ({', '.join(f'{samples / r:.3f}' for r, _ in timed)}) (start-up and nominal evaluation "
+              f"{repeat} ({', '.join(f'{samples / r[0]:.3f}' for r in timed)}) (start-up and nominal evaluation "
               f"{clusters[workers][2]:.1f} s); in the best run the workers' CPU time was "
               f"{100 * cpu / seconds / workers:.0f} % of their cores' wall time (all their threads), "
-              f"{1e3 * cpu / samples:.0f} ms a sample")
-    paired = [2 * one / two for (one, _), (two, _) in zip(runs[1], runs[2], strict=True)]
+              f"{1e3 * cpu / samples:.0f} ms a sample, and this process (client, schedulers) with the idle "
+              f"cluster's workers took {100 * rest / seconds:.0f} % of a core")
+    paired = [2 * one[0] / two[0] for one, two in zip(runs[1], runs[2], strict=True)]
     return best[1], best[2], statistics.median(paired)
 
 
@@ -252,7 +255,10 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--per-sample", type=int, default=8,
                         help="samples (one batch: the default plan's 8) in the per-sample cost")
-    parser.add_argument("--per-worker", type=int, default=32, help="samples per worker in the timed runs")
+    parser.add_argument("--per-worker", type=int, default=128,
+                        help="samples per worker in the timed runs (the default: 16 batches of the default plan's "
+                        "8 a worker, so that the last batch's imbalance between two workers is a small share "
+                        "of a run, as in a study of 1,000)")
     parser.add_argument("--repeat", type=int, default=3,
                         help="timed runs per cluster (the best is kept), and warm evaluations and batches in the "
                         "per-sample cost (their medians are kept)")

@@ -76,6 +76,13 @@ DROPPED_DASK_SETTING = "distributed.nanny.pre-spawn-environ.MALLOC_TRIM_THRESHOL
 #: The worker's statistical profiler (its event loop samples the task thread's stack every 10 ms,
 #: for the dashboard's profile page), which the local cluster turns off.
 PROFILER_SETTING = "distributed.worker.profile.enabled"
+#: What else the local cluster's scheduler, nannies and workers check less often than Dask's
+#: defaults: the event loops' health tick (every 20 ms), the system monitor (500 ms, the
+#: dashboard's CPU and memory plots) and the workers' memory monitor (100 ms). Idle, with Dask's
+#: defaults, the command's process used 5.6 % of a core and each of 2 workers 2.4-2.6 %, with
+#: these 0.9 % and 0.3 % (2026-12-25, 8 s idle after a 3 s settle).
+QUIET_SETTINGS = {"distributed.admin.tick.interval": "1s", "distributed.admin.system-monitor.interval": "5s",
+                  "distributed.worker.memory.monitor-interval": "500ms"}
 
 #: What a worker of a study needs (the end of the errors that refuse one).
 WORKER_NEEDS = ("every worker needs this mrdamper with the robust extra, the project at the same path and the same "
@@ -152,8 +159,9 @@ def _probe(scheduler: str) -> None:
 def local_cluster(workers: int | None = None) -> Iterator[Any]:
     """The ``distributed.LocalCluster`` a study without a scheduler address runs on: ``workers``
     processes (default one per core) of one thread each, single-threaded BLAS and numba, glibc's
-    own malloc trimming in place of Dask's (:data:`DROPPED_DASK_SETTING`) and no statistical
-    profiler (:data:`PROFILER_SETTING`); closed on exit."""
+    own malloc trimming in place of Dask's (:data:`DROPPED_DASK_SETTING`), no statistical
+    profiler (:data:`PROFILER_SETTING`) and fewer health and memory checks (:data:`QUIET_SETTINGS`);
+    closed on exit."""
     distributed = _distributed()
     import dask  # noqa: PLC0415 - installed with distributed
 
@@ -165,7 +173,8 @@ def local_cluster(workers: int | None = None) -> Iterator[Any]:
     # restarts would have the profiler again); the caller has its own settings back at once
     cluster = None
     try:
-        with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False}), _start_up_shielded():
+        with dask.config.set({DROPPED_DASK_SETTING: None, PROFILER_SETTING: False, **QUIET_SETTINGS}), \
+                _start_up_shielded():
             own = {"distributed": copy.deepcopy(dask.config.get("distributed"))}
             cluster = distributed.LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
                                                dashboard_address=":0", silence_logs=logging.CRITICAL,

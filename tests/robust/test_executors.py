@@ -22,6 +22,7 @@ from mrdamper.robust.document import load_study, study_path
 from mrdamper.robust.executors import (
     DROPPED_DASK_SETTING,
     PROFILER_SETTING,
+    QUIET_SETTINGS,
     SINGLE_THREADED,
     evaluate_on_worker,
     local_cluster,
@@ -74,6 +75,7 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
 
         names = (*SINGLE_THREADED, "MALLOC_TRIM_THRESHOLD_")
         return {"numba": numba.get_num_threads(), "profiler": dask.config.get(PROFILER_SETTING),
+                **{key: dask.config.get(key) for key in QUIET_SETTINGS},
                 "sigint blocked": signal.SIGINT in signal.pthread_sigmask(signal.SIG_BLOCK, []),
                 **{k: os.environ.get(k) for k in names}}
 
@@ -81,13 +83,15 @@ def test_the_local_cluster_starts_workers_with_one_blas_and_numba_thread_and_no_
     with local_cluster(2) as cluster, distributed.Client(cluster) as client:
         seen = client.run(environment)
         during = dask.config.get(PROFILER_SETTING), dask.config.get(DROPPED_DASK_SETTING)
+        periods = {k: cluster.scheduler.periodic_callbacks[k].callback_time for k in ("tick", "monitor")}
         client.restart()  # as the nannies restart workers that died
         again = client.run(environment)
     assert len(seen) == 2 and len(again) == 2
     for found in (*seen.values(), *again.values()):
         assert found == {"numba": 1, "profiler": False, "sigint blocked": True, **SINGLE_THREADED,
-                         "MALLOC_TRIM_THRESHOLD_": None}
+                         "MALLOC_TRIM_THRESHOLD_": None, **QUIET_SETTINGS}
     assert during == caller  # the caller keeps its own settings while the study runs
+    assert periods == {"tick": 1000, "monitor": 5000}  # the scheduler, in this process, checks less often too
     assert dask.config.get(DROPPED_DASK_SETTING) is not None  # the setting is back for other clusters
     assert "MALLOC_TRIM_THRESHOLD_" not in os.environ
 
