@@ -198,9 +198,10 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
     """Samples per second of local clusters of 1 and of 2 worker processes, started as ``mrdamper
     robust`` starts them (start-up excluded): the best of ``repeat`` runs each, of ``count`` samples
     a worker, and the median ratio of the runs paired in time. Both clusters are up at once and
-    their runs alternate (1 worker, 2 workers, 1 worker, ...), so that a change of the shared
+    their runs alternate (1 and 2 workers, then 2 and 1, ...), so that a change of the shared
     machine's speed during the benchmark falls on both sides of each pair rather than on one of
-    them. Returns (1-worker best, 2-worker best, median paired ratio)."""
+    them, and a steady drift on either side in turn. Returns (1-worker best, 2-worker best,
+    median paired ratio)."""
     import contextlib  # noqa: PLC0415
 
     import distributed  # noqa: PLC0415
@@ -216,8 +217,9 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
             clusters[workers] = (cluster.scheduler_address, list(client.run(os.getpid).values()),
                                  time.perf_counter() - started)
         runs: dict[int, list[tuple[float, float, float]]] = {1: [], 2: []}
-        for _ in range(repeat):
-            for workers, (study, inputs) in plans.items():
+        for round_ in range(repeat):
+            for workers in (1, 2) if round_ % 2 == 0 else (2, 1):  # a steady drift falls on either side in turn
+                study, inputs = plans[workers]
                 address, pids, _ = clusters[workers]
                 others = [os.getpid(), *clusters[3 - workers][1]]  # the client, both schedulers, the idle cluster
                 tasks = batches(None, None, study, inputs)
@@ -260,8 +262,9 @@ def main() -> None:
                         "8 a worker, so that the last batch's imbalance between two workers is a small share "
                         "of a run, as in a study of 1,000)")
     parser.add_argument("--repeat", type=int, default=3,
-                        help="timed runs per cluster (the best is kept), and warm evaluations and batches in the "
-                        "per-sample cost (their medians are kept)")
+                        help="timed runs per cluster (the best of each is kept, and the median ratio of the runs "
+                        "paired in time), and warm evaluations and batches in the per-sample cost (their medians "
+                        "are kept)")
     parser.add_argument("--full", action="store_true", help="run the 1,000 samples on 2 workers for real")
     args = parser.parse_args()
     per_sample_cost(args.per_sample, args.repeat)

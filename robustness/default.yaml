@@ -9,7 +9,7 @@
 study: default
 doc: machining tolerances on R, Rc, L, g and t, MRF-132DG batch spread, sprung mass +/-10 %, coil heating
 plan:
-  method: latin-hypercube   # monte-carlo | latin-hypercube | sobol (Sobol' indices; --plan sobol)
+  method: latin-hypercube   # monte-carlo | latin-hypercube | sobol (Sobol' indices; --plan sobol --samples 704)
   samples: 400              # 400 passing samples put the 95 % Wilson lower bound above 0.99
   seed: 20240613
   batch: 8                  # samples per Dask task (a sample's results do not depend on its batch)

@@ -20,7 +20,8 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
                         "need (64 for the default study's 9: 704 evaluations)")
     parser.add_argument("--seed", type=int, default=None, help="seed of the sampling plan (default: the study's)")
     parser.add_argument("--plan", default=None, choices=("monte-carlo", "latin-hypercube", "sobol"),
-                        help="sampling method (default: the study's; sobol gives Sobol' indices)")
+                        help="sampling method (default: the study's; sobol gives Sobol' indices, and needs at least "
+                        "704 samples for the default study's 9 inputs)")
     parser.add_argument("--scheduler", default=None,
                         help="'serial' (this process, no Dask cluster), or a Dask scheduler address such as "
                         "tcp://host:8786 (default: a local Dask cluster of worker processes)")

@@ -44,7 +44,7 @@ from mrdamper.errors import (
     raise_all,
 )
 from mrdamper.robust import distributions as dist
-from mrdamper.robust.sampling import PLANS, correlation_factor
+from mrdamper.robust.sampling import PLANS, correlation_factor, sobol_base
 from mrdamper.sysml.elements import Requirement, Strict, ValueProperty
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.sysml.units import convert, difference_unit, has_offset, is_finite_number, parse_quantity
@@ -141,12 +141,13 @@ class StudyDocument(Strict):
 @dataclass(frozen=True)
 class Plan:
     """How to sample: ``method`` of :data:`~mrdamper.robust.sampling.PLANS`, model evaluations
-    asked for, seed, and samples per Dask task."""
+    asked for, seed, samples per Dask task, and the study file's line of the sample count."""
 
     method: str
     samples: int
     seed: int
     batch: int
+    samples_line: int | None = None  # where the study file gives ``samples``
 
 
 @dataclass(frozen=True)
@@ -244,6 +245,14 @@ class Study:
             raise LoadError(f"--seed must be non-negative, got {plan.seed}")
         if plan.method not in PLANS:
             raise LoadError(f"unknown sampling method {plan.method!r}; choose one of {', '.join(PLANS)}")
+        if plan.method == "sobol":  # a Sobol' design too small for its inputs: here, where the numbers came from
+            given = [f"--samples {samples}"] * (samples is not None) + ["--plan sobol"] * (method is not None)
+            try:
+                sobol_base(plan.samples, len(self.inputs))
+            except ParameterError as err:
+                if given:
+                    raise LoadError(f"{' with '.join(given)}: {err.message}") from None
+                raise LoadError(f"plan.samples: {err.message}", file=self.file, line=self.plan.samples_line) from None
         return replace(self, plan=plan)
 
 
@@ -273,7 +282,7 @@ def load_study(path: Path, model: SystemModel) -> Study:
     _check_targets(doc, model, path, lines, problems)
     _check_held(doc, model, known, path, lines, problems)
     raise_all(problems)
-    plan = Plan(doc.plan.method, doc.plan.samples, doc.plan.seed, doc.plan.batch)
+    plan = Plan(doc.plan.method, doc.plan.samples, doc.plan.seed, doc.plan.batch, lines.line_of(("plan", "samples")))
     written = [{"inputs": list(c.inputs), "rho": c.rho, "source": c.source} for c in doc.correlations]
     return Study(doc.study, doc.doc, str(path), plan, inputs, matrix, written, dict(doc.targets),
                  tuple(sorted(doc.hold)))

@@ -122,13 +122,15 @@ def histogram(values: np.ndarray, bins: int = 30) -> dict[str, list[float]] | No
 
 
 def varies(output: np.ndarray) -> bool:
-    """Whether an output (all finite) takes more than one value, so that a sensitivity exists."""
+    """Whether an output takes more than one value, so that a sensitivity exists (no NaN; +/-inf
+    are values: +inf and -inf differ, an output all at +inf does not vary)."""
     return bool(output.size > 1 and np.ptp(output) > 0.0)
 
 
 def rank_correlations(inputs: np.ndarray, output: np.ndarray) -> list[float]:
-    """Spearman's rho of each input column with the output (finite values, at least 3 rows; 0 for a
-    column or an output that does not vary): the product of their centred, scaled average ranks."""
+    """Spearman's rho of each input column with the output (no NaN: +/-inf rank at their end, ties
+    share their average rank; at least 3 rows; 0 for a column or an output that does not vary): the
+    product of their centred, scaled average ranks."""
     if inputs.shape[0] != output.shape[0] or output.shape[0] < 3:
         raise ParameterError("needs one output per sample and at least 3 samples", element="output")
     return [float(rho) for rho in _output_ranks(output) @ _centred_ranks(np.asarray(inputs, float))]

@@ -8,8 +8,10 @@ Plans (``plan.method`` of a study):
 - ``sobol``: the cross-sampling design of Saltelli (2002) on a scrambled Sobol' sequence
   (``SALib.sample.sobol``, which draws it with ``scipy.stats.qmc.Sobol``): base matrices A and B
   of N rows and, for each input i, A with column i from B. N is the largest power of two with
-  N (d + 2) <= samples. The A and B rows are the counted samples of the joint distribution (they
-  give P(PASS) and the quantiles); every row feeds the Sobol' indices.
+  N (d + 2) <= samples, and a plan is refused unless N reaches the smallest at which the Sobol'
+  sequence is balanced (:func:`smallest_sobol_base`: 64 for 9 inputs). The A and B rows are the
+  counted samples of the joint distribution (they give P(PASS) and the quantiles); every row
+  feeds the Sobol' indices.
 
 Correlated inputs follow a Gaussian copula: z = Phi^-1(u), z' = L z with L L^T the correlation
 matrix, u' = Phi(z') (on a Latin hypercube, the column's own points in the order of z'); each input
@@ -21,6 +23,7 @@ carrying the shared part.
 from __future__ import annotations
 
 import functools
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -49,47 +52,72 @@ class UnitDesign:
     base: int | None = None  # N of a Sobol' design
 
 
-#: Scrambles that :func:`smallest_sobol_base` looks at, and the spread of a pair's correlation
-#: over them, in units of 1/sqrt(N) (about 1 for independent columns), it lets pass.
+#: Scrambles that :func:`balanced_sobol_base` looks at, and the largest root mean square of a
+#: pair's correlation over them that it lets pass: 3 / sqrt(N) (about 1 / sqrt(N) for independent
+#: columns) and never more than 0.3.
 _BASE_SCRAMBLES = 32
 _BASE_SPREAD = 3.0
+_BASE_CAP = 0.3
+#: The fewest base points a Sobol' design may have, and the most dimensions scipy's Sobol' has.
+SMALLEST_BASE = 16
+_SOBOL_MAX_DIMS = 21201
+#: How far a refused plan's needed N is looked for: up to dims^2 N of this (about a second).
+_CHECK_BUDGET = 1 << 17
 
 
-@functools.lru_cache(maxsize=64)
-def smallest_sobol_base(dims: int) -> int:
-    """The smallest N (a power of two, at least 16) at which no two of the 2 ``dims`` dimensions of
-    the scrambled Sobol' sequence behind a Saltelli design (A's and B's columns) move together.
+@functools.lru_cache(maxsize=256)
+def balanced_sobol_base(dims: int, base: int) -> bool:
+    """Whether no two of the 2 ``dims`` dimensions of the scrambled Sobol' sequence behind a
+    Saltelli design (A's and B's columns) move together at ``base`` points.
 
     With too few points of a high-dimensional Sobol' sequence, some pairs of its dimensions are
-    nearly collinear for every scramble (correlation about +/-0.8 with a random sign: over 9
-    inputs at N = 32, A's piston radius with B's gap, B's wall with B's coil current). The
-    cross-sampling estimators assume A and B independent, so the indices of such a design are
-    wrong by up to their own size, and its counted rows do not have the joint law. The check is
-    the standard deviation, over fixed scrambles, of each pair's sample correlation: at most
-    :data:`_BASE_SPREAD` / sqrt(N); independent columns give about 1 / sqrt(N). It needs no seed
-    of the study, so the smallest N depends on ``dims`` alone. Below 16 points the test says
-    nothing (a correlation's spread cannot exceed 1 = 3 / sqrt(9)), and so few are too few anyway."""
-    columns = 2 * dims
-    base = 16
-    while True:
-        correlations = np.array([np.corrcoef(qmc.Sobol(d=columns, scramble=True, rng=k).random(base).T)
-                                 for k in range(_BASE_SCRAMBLES)])
-        if correlations.std(axis=0).max() <= _BASE_SPREAD / np.sqrt(base):
+    nearly collinear for every scramble (correlation about +/-0.8: over 9 inputs at N = 32, A's
+    piston radius with B's gap and B's wall with B's coil current; over 3 inputs at N = 16, A's
+    first column with B's third). The cross-sampling estimators assume A and B independent, so
+    the indices of such a design are wrong by up to their own size, and its counted rows do not
+    have the joint law. The check: over fixed scrambles, the root mean square of each pair's
+    sample correlation is at most min(:data:`_BASE_SPREAD` / sqrt(N), :data:`_BASE_CAP`). It needs
+    no seed of the study, so it depends on ``dims`` and ``base`` alone. Its cost grows as dims^2
+    base (0.1 s for 9 inputs at 64, a second for 30 at 512)."""
+    points = [qmc.Sobol(d=2 * dims, scramble=True, rng=k).random(base) for k in range(_BASE_SCRAMBLES)]
+    correlations = np.array([np.corrcoef(p.T) for p in points])
+    np.einsum("kii->ki", correlations)[...] = 0.0  # a column with itself
+    rms = np.sqrt(np.mean(correlations**2, axis=0)).max()
+    return bool(rms <= min(_BASE_SPREAD / math.sqrt(base), _BASE_CAP))
+
+
+def smallest_sobol_base(dims: int, largest: int = 1 << 16) -> int | None:
+    """The smallest N (a power of two from :data:`SMALLEST_BASE`) up to ``largest`` at which the
+    Sobol' sequence behind a Saltelli design over ``dims`` inputs is balanced
+    (:func:`balanced_sobol_base`), or None when none up to ``largest`` is."""
+    base = SMALLEST_BASE
+    while base <= largest:
+        if balanced_sobol_base(dims, base):
             return base
         base *= 2
+    return None
 
 
 def sobol_base(samples: int, dims: int) -> int:
-    """N of a Sobol' design: the largest power of two with N (dims + 2) <= samples, at least
-    :func:`smallest_sobol_base` (ParameterError, naming the samples needed, when it does not fit)."""
+    """N of a Sobol' design: the largest power of two with N (dims + 2) <= samples, if the design
+    at the smallest balanced N fits (:func:`smallest_sobol_base`, looked for up to the N that
+    fits, so the check costs no more than the samples asked); ParameterError otherwise, naming
+    the samples needed (looked for further as long as the check stays cheap) or a lower bound."""
+    dims, samples = count("inputs", dims), count("samples", samples)
+    if not 1 <= dims <= _SOBOL_MAX_DIMS // 2:
+        raise ParameterError(f"a Sobol' plan needs 1 to {_SOBOL_MAX_DIMS // 2} inputs, got {dims}", element="inputs")
     per_base = dims + 2
-    smallest = smallest_sobol_base(dims)
-    if samples < smallest * per_base:
-        raise ParameterError(f"a Sobol' plan over {dims} inputs needs at least {smallest * per_base} samples "
-                             f"(N (d + 2) with N >= {smallest}: with fewer points, pairs of its Sobol' sequence's "
-                             f"dimensions are nearly collinear and the indices come out wrong), got {samples}",
-                             element="samples")
-    return 1 << int(np.floor(np.log2(samples // per_base)))
+    fits = 1 << int(math.log2(samples // per_base)) if samples >= per_base else 0
+    if fits >= SMALLEST_BASE and smallest_sobol_base(dims, fits) is not None:
+        return fits
+    searched = max(fits, SMALLEST_BASE, 1 << max(0, int(math.log2(max(1, _CHECK_BUDGET // dims**2)))))
+    needed = smallest_sobol_base(dims, searched)
+    amount = f"{needed * per_base}" if needed else f"more than {searched * per_base}"
+    inputs = "1 input" if dims == 1 else f"{dims} inputs"
+    raise ParameterError(f"a Sobol' plan over {inputs} needs {amount} samples (N (d + 2) with N a power of two from "
+                         f"{SMALLEST_BASE} at which no two dimensions of its Sobol' sequence move together; with fewer "
+                         f"points some pairs are nearly collinear and the indices come out wrong), got {samples}",
+                         element="samples")
 
 
 def unit_design(method: str, samples: int, dims: int, seed: int) -> UnitDesign:
@@ -162,4 +190,5 @@ def draw(points: np.ndarray, marginals: Sequence[Distribution]) -> np.ndarray:
     return np.column_stack([m.ppf(points[:, i]) for i, m in enumerate(marginals)])
 
 
-__all__ = ["PLANS", "UnitDesign", "correlate", "correlation_factor", "draw", "sobol_base", "unit_design"]
+__all__ = ["PLANS", "SMALLEST_BASE", "UnitDesign", "balanced_sobol_base", "correlate", "correlation_factor", "draw",
+           "smallest_sobol_base", "sobol_base", "unit_design"]

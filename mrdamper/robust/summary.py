@@ -19,8 +19,8 @@ when the output does not vary (with a handful of samples the rank test rarely na
 Sobol' interval from a few rows means little). ``batch_fallbacks`` names
 each node whose batch function failed as a whole on some batch, its first sample and why (those
 samples ran one by one: the same verdicts, without the batching's saving). The summary counts the samples
-with an ERROR verdict and gives the earliest message of a requirement that has one (the root
-cause's, not a parent's).
+with an ERROR verdict and gives the earliest ERROR message of any requirement (the root cause's,
+not a parent's; a NOT-VERIFIED message is no error).
 """
 
 from __future__ import annotations

@@ -87,11 +87,11 @@ def _one_line(text: str) -> str:
 def _context(err: yaml.MarkedYAMLError) -> str:
     """Where the construct PyYAML was reading began, when that is on another line than the problem
     (an unclosed ``[`` is found where the next key starts): " (while parsing a flow sequence
-    opened at line 2, column 4)", else ""."""
+    started at line 2, column 4)", else ""."""
     start, found = err.context_mark, err.problem_mark
     if not err.problem or not err.context or start is None or (found is not None and found.line == start.line):
         return ""
-    return f" ({_one_line(err.context)} opened at line {start.line + 1}, column {start.column + 1})"
+    return f" ({_one_line(err.context)} started at line {start.line + 1}, column {start.column + 1})"
 
 
 def load_yaml(path: Path) -> tuple[Any, LineIndex]:

@@ -128,6 +128,30 @@ def test_a_missing_study_and_a_malformed_one_exit_2(linear_project: Path, tmp_pa
     assert code == 2 and errors[0].startswith(f"error: {path}:") and "malformed YAML" in errors[0]
 
 
+def test_a_sobol_plan_too_small_for_its_inputs_is_refused_where_its_sample_count_comes_from(
+        linear_project: Path, write_study, tmp_path: Path, capsys: pytest.CaptureFixture) -> None:
+    # two inputs need N >= 16 base rows: 64 evaluations
+    path = write_study(linear_project, "study: s\nplan:\n  method: sobol\n  samples: 40\n  seed: 1\ninputs:\n"
+                                       "  Part.x: {distribution: normal, sigma: 1 mm, source: s}\n"
+                                       "  Part.k: {distribution: normal, relative_sigma: 10 %, source: s}\n")
+    code, errors = _run(linear_project, tmp_path / "a", capsys)
+    assert code == 2 and errors == [f"error: {path}:4: plan.samples: a Sobol' plan over 2 inputs needs 64 samples "
+                                    "(N (d + 2) with N a power of two from 16 at which no two dimensions of its Sobol' "
+                                    "sequence move together; with fewer points some pairs are nearly collinear and the "
+                                    "indices come out wrong), got 40"], errors
+    base = ["robust", "--project", str(linear_project), "--scheduler", "serial"]
+    assert main([*base, "--samples", "50", "--out", str(tmp_path / "b")]) == 2
+    assert capsys.readouterr().err.startswith("error: --samples 50: a Sobol' plan over 2 inputs needs 64 samples")
+    assert main([*base, "--samples", "64", "--out", str(tmp_path / "c")]) in (0, 1)  # the file's 40 overridden
+    assert (tmp_path / "c" / "robustness.json").is_file()
+    capsys.readouterr()
+    write_study(linear_project, PLAN.join(["study: s\n", "inputs:\n  Part.x: {distribution: normal, sigma: 1 mm, "
+                                                         "source: s}\n"]))
+    assert main([*base, "--plan", "sobol", "--out", str(tmp_path / "d")]) == 2
+    assert capsys.readouterr().err.startswith("error: --plan sobol: a Sobol' plan over 1 input needs 48 samples")
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists() and not (tmp_path / "d").exists()
+
+
 def test_an_unreachable_scheduler_exits_2(linear_project: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
                                           capsys: pytest.CaptureFixture) -> None:
     monkeypatch.setattr(executors, "CONNECT_TIMEOUT_S", 2)

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -113,16 +114,37 @@ def test_sobol_indices_of_a_linear_function_are_its_variance_shares() -> None:
     assert found["ST"] == pytest.approx([0.2, 0.8], abs=0.03)
 
 
-@pytest.mark.parametrize("seed", [20240613, 1, 2])
-def test_sobol_indices_over_nine_inputs_at_the_smallest_base_are_the_variance_shares(seed: int) -> None:
-    # y = x4 + x5 of nine uniform inputs: S1 = ST = 1/2 for x4 and x5; at N = 32 (refused now) S1
-    # of x4 ranged over [-0.09, 1.15] across seeds and its interval held 1/2 in 30 of 100 (a
-    # review's finding); at 64 the intervals held it in 40 of 40 seeds (a one-off script)
-    design = sampling.unit_design("sobol", sampling.smallest_sobol_base(9) * 11, 9, seed=seed)
-    found = estimators.sobol_indices(design.points[:, 4] + design.points[:, 5], 9, seed=seed)
-    for index in ("S1", "ST"):
-        for i in (4, 5):
-            assert abs(found[index][i] - 0.5) <= found[f"{index}_conf"][i], (index, i, found)
+def _worst_of_pairs(points_of: Callable[[int], np.ndarray], dims: int) -> tuple[float, float]:
+    """For y = x_i + x_j of every pair of ``dims`` uniform inputs (S1 = ST = 1/2 for both) and
+    seeds 0 and 1: the share of S1 and ST intervals that hold 1/2, and the largest error."""
+    held, errors = [], []
+    for seed in (0, 1):
+        points = points_of(seed)
+        for i, j in itertools.combinations(range(dims), 2):
+            found = estimators.sobol_indices(points[:, i] + points[:, j], dims, seed=seed)
+            for index in ("S1", "ST"):
+                for k in (i, j):
+                    errors.append(abs(found[index][k] - 0.5))
+                    held.append(errors[-1] <= found[f"{index}_conf"][k])
+    return float(np.mean(held)), max(errors)
+
+
+@pytest.mark.parametrize("dims", [3, 9])
+def test_sobol_indices_at_the_smallest_balanced_base_are_right_and_half_of_it_is_not(dims: int) -> None:
+    # at the smallest base the check accepts, every pair's indices are near 1/2 and their
+    # intervals hold it; at half of it (a design the check refuses: SALib's own, unchecked) some
+    # pair of the Sobol' sequence's dimensions is nearly collinear and an index is far off (a
+    # review found S1 over [-0.09, 1.15] for 9 inputs at N = 32, the default study's former plan)
+    from SALib.sample import sobol
+
+    base = sampling.smallest_sobol_base(dims)
+    held, worst = _worst_of_pairs(lambda seed: sampling.unit_design("sobol", base * (dims + 2), dims, seed).points,
+                                  dims)
+    assert held >= 0.97 and worst < 0.3, (held, worst)
+    problem = {"num_vars": dims, "names": [f"x{i}" for i in range(dims)], "bounds": [[0.0, 1.0]] * dims}
+    _, worst_at_half = _worst_of_pairs(
+        lambda seed: sobol.sample(problem, base // 2, calc_second_order=False, scramble=True, seed=seed), dims)
+    assert worst_at_half > 0.35, worst_at_half
 
 
 @pytest.mark.parametrize("seed", [0, 1, 20240613])

@@ -55,7 +55,7 @@ def test_a_task_runs_its_batch_on_one_numba_thread_and_gives_the_serial_arrays(l
     assert seen["before"] == numba.config.NUMBA_NUM_THREADS and seen["after"] == 1
     serial = evaluate_batch(task)
     result = seen["result"]
-    assert result.start == serial.start and result.messages == serial.messages
+    assert result.start == serial.start and result.messages == serial.messages and result.errors == serial.errors
     for name in ("statuses", "values", "margins"):
         assert np.array_equal(getattr(result, name), getattr(serial, name), equal_nan=True), name
 

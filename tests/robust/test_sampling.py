@@ -75,9 +75,9 @@ def test_coil_heating_keeps_its_mean_and_spread_on_a_narrow_rise_band(low: float
 
 @pytest.mark.parametrize("method", sampling.PLANS)
 def test_every_plan_gives_points_inside_the_open_cube(method: str) -> None:
-    design = sampling.unit_design(method, 80, 3, seed=2)
+    design = sampling.unit_design(method, 160, 3, seed=2)
     assert design.points.min() > 0.0 and design.points.max() < 1.0
-    assert np.array_equal(design.points, sampling.unit_design(method, 80, 3, seed=2).points)
+    assert np.array_equal(design.points, sampling.unit_design(method, 160, 3, seed=2).points)
 
 
 def test_latin_hypercube_puts_one_point_in_each_stratum() -> None:
@@ -87,19 +87,28 @@ def test_latin_hypercube_puts_one_point_in_each_stratum() -> None:
 
 
 def test_sobol_design_uses_a_power_of_two_base_and_marks_its_a_and_b_rows() -> None:
-    design = sampling.unit_design("sobol", 100, 3, seed=1)  # d + 2 = 5: N = 16 -> 80 rows
-    assert design.base == 16 and design.points.shape == (80, 3)
-    assert design.independent.tolist()[:4] == [0, 4, 5, 9]
-    with pytest.raises(ParameterError, match=r"at least 80 samples \(N \(d \+ 2\) with N >= 16"):
-        sampling.unit_design("sobol", 79, 3, seed=1)
+    design = sampling.unit_design("sobol", 100, 2, seed=1)  # d + 2 = 4: N = 16 -> 64 rows
+    assert design.base == 16 and design.points.shape == (64, 2)
+    assert design.independent.tolist()[:4] == [0, 3, 4, 7]
+    with pytest.raises(ParameterError, match=r"over 2 inputs needs 64 samples \(N \(d \+ 2\) with N a power of two"):
+        sampling.unit_design("sobol", 63, 2, seed=1)
 
 
-@pytest.mark.parametrize(("dims", "smallest"), [(3, 16), (9, 64), (12, 256)])
+@pytest.mark.parametrize(("dims", "smallest"), [(2, 16), (3, 32), (9, 64), (12, 256)])
 def test_a_sobol_design_is_refused_below_the_base_its_dimensions_need(dims: int, smallest: int) -> None:
     assert sampling.smallest_sobol_base(dims) == smallest
     assert sampling.unit_design("sobol", smallest * (dims + 2), dims, seed=3).base == smallest
-    with pytest.raises(ParameterError, match=f"at least {smallest * (dims + 2)} samples"):
+    with pytest.raises(ParameterError, match=f"needs {smallest * (dims + 2)} samples"):
         sampling.unit_design("sobol", smallest * (dims + 2) - 1, dims, seed=3)
+
+
+def test_a_sobol_design_too_large_to_check_cheaply_names_a_lower_bound_and_bad_sizes_are_refused() -> None:
+    with pytest.raises(ParameterError, match=r"over 100 inputs needs more than 1632 samples"):
+        sampling.sobol_base(1000, 100)  # the check stops at 16 base points for 100 inputs (dims^2 N budget)
+    with pytest.raises(ParameterError, match="needs 1 to 10600 inputs, got 0"):
+        sampling.sobol_base(100, 0)
+    with pytest.raises(ParameterError, match="needs 1 to 10600 inputs, got 20000"):
+        sampling.sobol_base(10**9, 20000)
 
 
 def test_below_that_base_a_pair_of_the_sequence_moves_together_whatever_the_scramble() -> None:

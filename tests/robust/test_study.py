@@ -206,7 +206,7 @@ def test_a_sobol_plan_without_salib_says_how_to_install_it(linear_project: Path,
                                                          capsys: pytest.CaptureFixture) -> None:
     monkeypatch.setitem(sys.modules, "SALib.sample.sobol", None)  # import raises ImportError
     code = main(["robust", "--project", str(linear_project), "--scheduler", "serial", "--plan", "sobol",
-                 "--samples", "32", "--out", str(tmp_path / "out")])
+                 "--samples", "64", "--out", str(tmp_path / "out")])
     assert code == 2
     assert capsys.readouterr().err == ("error: a sobol plan needs SALib, which the robust extra installs: "
                                        "pip install 'mrdamper[robust]'\n")

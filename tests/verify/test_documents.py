@@ -48,8 +48,8 @@ def test_a_key_of_another_level_is_not_suggested_as_itself(tmp_path: Path):
 
 
 @pytest.mark.parametrize(("text", "line", "where"), [
-    ("level: system\nrequirements: [\n  {id: R-1\nnext: 1\n", 4, "flow mapping opened at line 3, column 3"),
-    ("level: system\nrequirements: [1, 2\nnext: 1\n", 3, "flow sequence opened at line 2, column 15"),
+    ("level: system\nrequirements: [\n  {id: R-1\nnext: 1\n", 4, "flow mapping started at line 3, column 3"),
+    ("level: system\nrequirements: [1, 2\nnext: 1\n", 3, "flow sequence started at line 2, column 15"),
 ])
 def test_an_unclosed_bracket_names_the_line_it_opened_on(tmp_path: Path, text, line, where):
     path = tmp_path / "r.yaml"
@@ -64,7 +64,7 @@ def test_a_problem_on_the_line_of_its_construct_names_no_other_line(tmp_path: Pa
     path.write_text("level: system\nrequirements: [1, 2}\n")
     with pytest.raises(LoadError) as err:
         load_requirements(path)
-    assert err.value.line == 2 and "opened at" not in str(err.value), str(err.value)
+    assert err.value.line == 2 and "started at" not in str(err.value), str(err.value)
 
 
 def test_an_analysis_document_loads_constants_and_bindings(tmp_path: Path):
