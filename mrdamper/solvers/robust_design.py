@@ -38,7 +38,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mrdamper.errors import ParameterError
+from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import optimization, valve
 from mrdamper.solvers._checks import count, in_range, non_negative, positive
 from mrdamper.solvers.calibration import default_calibration
@@ -155,15 +155,19 @@ def margin_shifts(geometry: DamperGeometry, problem: optimization.DesignProblem,
                   fluid: CarlsonFluid | None = None) -> dict[str, float]:
     """Per constraint: how far to move its limit inward, max(0, nominal - mean) + k std of its
     sampled margin, k = ``sigmas`` (dimensionless); in the margin's unit (N, T, A/mm^2 or m, as
-    the margin's name says)."""
+    the margin's name says). Samples without a finite margin (not a geometry) are left out of
+    the mean and std; SolverError when they are more than a tenth, or the nominal margin is not
+    finite. The std counts every input's spread, one-sided ones too: for a margin a warm coil
+    only raises (flux densities, current density) that spread is counted against it (a review's
+    finding of 2026-12-25, docs/robustness.md)."""
     nominal = optimization.evaluate(geometry, problem, fluid=fluid).margins
     sampled = sampled_margins(geometry, problem, spread, fluid=fluid)
     shifts = {}
     for name, values in sampled.items():
         finite = values[np.isfinite(values)]
-        if finite.size < 2 or not math.isfinite(nominal[name]):
-            shifts[name] = 0.0
-            continue
+        if finite.size < 0.9 * values.size or not math.isfinite(nominal[name]):
+            raise SolverError(f"{name}: the margin is not finite at the design or in more than a tenth of the "
+                              f"{values.size} samples ({values.size - finite.size}), so its spread is unknown")
         shifts[name] = max(0.0, nominal[name] - float(np.mean(finite))) + sigmas * float(np.std(finite, ddof=1))
     return shifts
 
@@ -195,9 +199,9 @@ def tightened(problem: optimization.DesignProblem, shifts: Mapping[str, float]) 
 @dataclass(frozen=True)
 class RobustDesign:
     """The chance-constrained design: its geometry, the optimization on the tightened problem,
-    the shifts used, the iterations taken, and the fraction of check samples meeting each
+    the shifts used, the iterations taken, the fraction of check samples meeting each
     constraint of the original problem but :data:`UNCHECKED` (``pass_fraction``) out of
-    ``check_samples``."""
+    ``check_samples``, and whether the shifts settled (False: the iterations ran out first)."""
 
     geometry: DamperGeometry
     result: optimization.OptimizationResult
@@ -206,10 +210,11 @@ class RobustDesign:
     iterations: int
     pass_fraction: dict[str, float]
     check_samples: int
+    settled: bool = True  # the shifts changed by less than rtol in the last iteration
 
 
 def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT_SIGMAS,
-                              samples: int = DEFAULT_SAMPLES, seed: int = DEFAULT_SEED, iterations: int = 4,
+                              samples: int = DEFAULT_SAMPLES, seed: int = DEFAULT_SEED, iterations: int = 8,
                               rtol: float = 0.05, fluid: CarlsonFluid | None = None,
                               force_range_n: tuple[float, float] | None = None,
                               velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
@@ -226,7 +231,7 @@ def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT
     spread = sample_spread(tolerances, samples, seed, problem.max_current_a)
     geometry = optimization.optimized_geometry(force_range_n, velocity_m_per_s, limits)
     shifts = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
-    result = None
+    result, settled = None, False
     for iteration in range(1, count("iterations", iterations) + 1):  # noqa: B007 - the count taken is returned
         result = optimization.optimize(problem=tightened(problem, shifts), min_step=1e-4, fluid=fluid)
         geometry = result.geometry
@@ -240,7 +245,7 @@ def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT
     check = sample_spread(tolerances, 4 * samples, seed + 1, problem.max_current_a)
     margins = sampled_margins(geometry, problem, check, fluid=fluid)
     fraction = {name: float(np.mean(values >= 0.0)) for name, values in margins.items() if name not in UNCHECKED}
-    return RobustDesign(geometry, result, sigmas, shifts, iteration, fraction, 4 * samples)
+    return RobustDesign(geometry, result, sigmas, shifts, iteration, fraction, 4 * samples, settled)
 
 
 @functools.lru_cache(maxsize=8)
@@ -256,7 +261,8 @@ def robust_design(tolerances: Tolerances, force_range_n: tuple[float, float] | N
 
 
 SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-aware optimum with 3-sigma "
-          "margins under the tolerances of the project's robustness/default.yaml)")
+          "margins under the tolerances of the project's robustness/default.yaml; where no design meets every "
+          "margin, the optimum of the penalised violations: see its pass fractions and docs/robustness.md)")
 
 
 def generated_geometry(paths: Mapping[str, str], tolerances: Tolerances,

@@ -11,7 +11,7 @@ import pytest
 
 from model import design_tolerances
 from model.design_tolerances import study_tolerances
-from mrdamper.errors import LoadError, ParameterError
+from mrdamper.errors import LoadError, ParameterError, SolverError
 from mrdamper.robust import document
 from mrdamper.robust.document import load_study
 from mrdamper.sysml import disk_cache
@@ -83,6 +83,7 @@ def test_the_robust_design_meets_each_constraint_with_high_probability_but_the_p
     # with the network's leakage the 3-sigma problem has no design inside the 80 mm package (docs/robustness.md):
     # the search returns the least violation, which keeps every other constraint at P >= 0.99
     design = rd.robust_design(TOLERANCES)
+    assert design.settled and design.iterations < 8
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     assert "outer_diameter_m" in violated
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
@@ -119,6 +120,7 @@ def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom
     # rise (or a current-regulated driver: no rise reaches the current) the 3-sigma design fits 80 mm
     tolerances = dataclasses.replace(TOLERANCES, coil_temperature_rise_k=rise_k)
     design = rd.chance_constrained_design(tolerances=tolerances)
+    assert design.settled  # the current-regulated driver's settles at the sixth iteration
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
     if fits:
@@ -202,3 +204,13 @@ def test_each_machining_tolerance_is_that_of_the_design_s_size_range(variant: st
         low, high = map(float, re.search(r"(\d+)-(\d+) mm", inputs[path]["source"]).groups())
         for what, size in sizes.items():
             assert low < size(mm) <= high, f"{variant}: {what} {size(mm):.2f} mm is outside {path}'s {low:g}-{high:g}"
+
+
+def test_a_margin_that_is_not_finite_in_many_samples_is_an_error_not_a_zero_shift() -> None:
+    # a sample that is not a geometry gets -inf margins; they used to be dropped without a count,
+    # and a margin without finite samples got a shift of 0
+    problem = optimization.saturation_aware_problem()
+    broken = dataclasses.replace(TOLERANCES, core_radius_m=0.05)  # Rc beyond R in about half the samples
+    spread = rd.sample_spread(broken, 40, seed=3, max_current_a=2.0)
+    with pytest.raises(SolverError, match="more than a tenth of the 40 samples"):
+        rd.margin_shifts(optimization.optimized_geometry(), problem, spread, 3.0)
