@@ -9,16 +9,18 @@ sampling (not by linearization):
 
 1. sample the tolerances at the current design and take, per constraint, the shift
    ``max(0, m_nominal - mean(m)) + k std(m)`` (the first term is the bias of one-sided inputs:
-   a warm coil only lowers the current);
+   a warm coil only lowers the current); a margin the warm coil raises (flux densities, current
+   density) is sampled with a cold coil, its worst end (:func:`margin_shifts`);
 2. rerun :func:`~mrdamper.solvers.optimization.optimize` on the problem with each limit moved
    inward by its shift: F_off >= F_min + s, F_on >= F_on,min + s, B_gap and B_steel <= B_max - s,
    J <= J_max - s, D <= D_max - s (the :class:`~mrdamper.solvers.design_limits.DesignLimits`; by
    default 1.5 T, 12 A/mm^2, 80 mm), every design variable k sigma inside the envelope. The
    off-state cap (the 5 % window of section 4.2, a ride-comfort preference, no requirement)
    follows the raised floor: cap = 1.05 x (F_min + s);
-3. repeat from 1 at the new design until the shifts change by less than ``rtol`` (the spreads
-   depend on the design), then check the final design by a fresh sample: the fraction of
-   samples meeting each constraint.
+3. repeat from 1 at the new design, each shift the larger of its old and new values (so the
+   limits only tighten and the loop cannot cycle), until no shift of the new design exceeds
+   those it was optimized for by more than ``rtol`` (the spreads depend on the design); then
+   check the final design by a fresh sample: the fraction of samples meeting each constraint.
 
 The tolerances are SI numbers here (solvers know no YAML) and have no default: the project's
 ``robust`` variant reads them from its default study, ``robustness/default.yaml``, where they
@@ -102,6 +104,11 @@ class Spread:
     viscosity_factor: np.ndarray
     yield_factor: np.ndarray
     current_a: np.ndarray
+    cold_current_a: float  # the current at the low end of the coil's temperature rise (A)
+
+    def cold(self) -> Spread:
+        """The same samples with the coil at the low end of its rise (the most current)."""
+        return dataclasses.replace(self, current_a=np.full_like(self.current_a, self.cold_current_a))
 
 
 def sample_spread(tolerances: Tolerances, samples: int, seed: int, max_current_a: float) -> Spread:
@@ -123,7 +130,8 @@ def sample_spread(tolerances: Tolerances, samples: int, seed: int, max_current_a
     low, high = tolerances.coil_temperature_rise_k
     rise = rng.uniform(low, high, n) if high > low else np.full(n, low)
     current = max_current_a / (1.0 + tolerances.copper_coefficient_per_k * rise)
-    return Spread(offsets, viscosity, yield_factor, current)
+    cold = max_current_a / (1.0 + tolerances.copper_coefficient_per_k * low)
+    return Spread(offsets, viscosity, yield_factor, current, cold)
 
 
 def sampled_margins(geometry: DamperGeometry, problem: optimization.DesignProblem, spread: Spread, *,
@@ -155,15 +163,21 @@ def margin_shifts(geometry: DamperGeometry, problem: optimization.DesignProblem,
                   fluid: CarlsonFluid | None = None) -> dict[str, float]:
     """Per constraint: how far to move its limit inward, max(0, nominal - mean) + k std of its
     sampled margin, k = ``sigmas`` (dimensionless); in the margin's unit (N, T, A/mm^2 or m, as
-    the margin's name says). Samples without a finite margin (not a geometry) are left out of
-    the mean and std; SolverError when they are more than a tenth, or the nominal margin is not
-    finite. The std counts every input's spread, one-sided ones too: for a margin a warm coil
-    only raises (flux densities, current density) that spread is counted against it (a review's
-    finding of 2026-12-25, docs/robustness.md)."""
+    the margin's name says). The coil's heating is one-sided: a margin it lowers (the forces) is
+    taken over the sampled rise; a margin it raises on average (flux densities, current density)
+    over the same samples with a cold coil, its worst end for them, so that the heating's spread
+    is not counted against it (until 2026-12-25 it was, which moved the steel's limit to 1.374 T
+    where about 1.475 T kept P near 1: a review's finding). Samples without a finite margin (not a
+    geometry) are left out of the mean and std; SolverError when they are more than a tenth, or
+    the nominal margin is not finite."""
     nominal = optimization.evaluate(geometry, problem, fluid=fluid).margins
-    sampled = sampled_margins(geometry, problem, spread, fluid=fluid)
+    warm = sampled_margins(geometry, problem, spread, fluid=fluid)
+    cold = sampled_margins(geometry, problem, spread.cold(), fluid=fluid)
     shifts = {}
-    for name, values in sampled.items():
+    for name in warm:
+        both = np.isfinite(warm[name]) & np.isfinite(cold[name])
+        helped = bool(np.any(both)) and float(np.mean(warm[name][both] - cold[name][both])) > 0.0
+        values = cold[name] if helped else warm[name]
         finite = values[np.isfinite(values)]
         if finite.size < 0.9 * values.size or not math.isfinite(nominal[name]):
             raise SolverError(f"{name}: the margin is not finite at the design or in more than a tenth of the "
@@ -236,10 +250,10 @@ def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT
         result = optimization.optimize(problem=tightened(problem, shifts), min_step=1e-4, fluid=fluid)
         geometry = result.geometry
         new = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
-        settled = all(abs(new[k] - shifts[k]) <= rtol * max(abs(shifts[k]), 1e-12) for k in shifts)
-        shifts = new
+        settled = all(new[k] <= shifts[k] + rtol * max(abs(shifts[k]), 1e-12) for k in shifts)
         if settled:
             break
+        shifts = {k: max(shifts[k], new[k]) for k in shifts}  # only ever tighter: the loop cannot cycle
     if result is None:
         raise ParameterError("needs at least one iteration", element="iterations")
     check = sample_spread(tolerances, 4 * samples, seed + 1, problem.max_current_a)

@@ -79,15 +79,16 @@ def test_tightening_moves_every_limit_inward_by_its_shift() -> None:
         rd.tightened(problem, shifts | {"gap_m_bound": 1.0})
 
 
-def test_the_robust_design_meets_each_constraint_with_high_probability_but_the_package() -> None:
-    # with the network's leakage the 3-sigma problem has no design inside the 80 mm package (docs/robustness.md):
-    # the search returns the least violation, which keeps every other constraint at P >= 0.99
+def test_the_robust_design_meets_every_constraint_with_high_probability() -> None:
+    # the 3-sigma problem fits the 80 mm package once the coil heating is not counted against the
+    # margins it only raises (a review's finding of 2026-12-25: before, the package was lost)
     design = rd.robust_design(TOLERANCES)
     assert design.settled and design.iterations < 8
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
-    assert "outer_diameter_m" in violated
+    assert violated == set()
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
-    assert below == {"outer_diameter_m"}, design.pass_fraction
+    assert below == set(), design.pass_fraction
+    assert optimization.outer_diameter(design.geometry) <= design_limits.MAX_OUTER_DIAMETER_M
     problem = optimization.saturation_aware_problem()
     spread = rd.sample_spread(TOLERANCES, 400, seed=7, max_current_a=2.0)
     optimum = rd.sampled_margins(optimization.optimized_geometry(), problem, spread)
@@ -114,20 +115,34 @@ def test_impossible_tolerances_are_refused_by_name() -> None:
         dataclasses.replace(TOLERANCES, coil_temperature_rise_k=(60.0, 0.0))
 
 
-@pytest.mark.parametrize(("rise_k", "fits"), [((0.0, 60.0), False), ((0.0, 30.0), True), ((0.0, 0.0), True)])
-def test_the_package_is_lost_to_a_warm_coil_on_a_driver_without_voltage_headroom(rise_k, fits) -> None:
+@pytest.mark.parametrize("rise_k", [(0.0, 30.0), (0.0, 0.0)])
+def test_a_cooler_coil_also_gives_a_design_inside_the_package(rise_k) -> None:
     # the default study's coil runs 0-60 K above 20 C on a driver sized for 2 A cold; with half that
-    # rise (or a current-regulated driver: no rise reaches the current) the 3-sigma design fits 80 mm
+    # rise, or a current-regulated driver (no rise reaches the current), the 3-sigma design fits too
     tolerances = dataclasses.replace(TOLERANCES, coil_temperature_rise_k=rise_k)
     design = rd.chance_constrained_design(tolerances=tolerances)
-    assert design.settled  # the current-regulated driver's settles at the sixth iteration
+    assert design.settled
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
-    if fits:
-        assert violated == set() and below == set(), (violated, design.pass_fraction)
-        assert optimization.outer_diameter(design.geometry) <= design_limits.MAX_OUTER_DIAMETER_M
-    else:
-        assert "outer_diameter_m" in violated and below == {"outer_diameter_m"}
+    assert violated == set() and below == set(), (violated, design.pass_fraction)
+    assert optimization.outer_diameter(design.geometry) <= design_limits.MAX_OUTER_DIAMETER_M
+
+
+def test_a_margin_the_warm_coil_raises_is_shifted_for_a_cold_coil() -> None:
+    # the steel's margin grows as a warm coil takes less current: its spread is taken at the cold
+    # end, where the old formula counted the heating against it (0.126 T against about 0.025 T)
+    problem = optimization.saturation_aware_problem()
+    design = rd.robust_design(TOLERANCES)
+    spread = rd.sample_spread(TOLERANCES, 200, seed=5, max_current_a=2.0)
+    shifts = rd.margin_shifts(design.geometry, problem, spread, 3.0)
+    cold = rd.sampled_margins(design.geometry, problem, spread.cold())["steel_flux_density_T"]
+    warm = rd.sampled_margins(design.geometry, problem, spread)["steel_flux_density_T"]
+    nominal = optimization.evaluate(design.geometry, problem).margins["steel_flux_density_T"]
+    assert shifts["steel_flux_density_T"] == pytest.approx(max(0.0, nominal - cold.mean()) + 3.0 * cold.std(ddof=1))
+    assert shifts["steel_flux_density_T"] < 0.5 * 3.0 * warm.std(ddof=1)
+    force = rd.sampled_margins(design.geometry, problem, spread)["on_state_force_N"]
+    on = optimization.evaluate(design.geometry, problem).margins["on_state_force_N"]
+    assert shifts["on_state_force_N"] == pytest.approx(max(0.0, on - force.mean()) + 3.0 * force.std(ddof=1))
 
 
 def test_an_edit_of_the_default_study_redesigns_the_robust_variant(tmp_path: Path,
