@@ -18,9 +18,10 @@ sampling (not by linearization):
    off-state cap (the 5 % window of section 4.2, a ride-comfort preference, no requirement)
    follows the raised floor: cap = 1.05 x (F_min + s);
 3. repeat from 1 at the new design, each shift the larger of its old and new values (so the
-   limits only tighten and the loop cannot cycle), until no shift of the new design exceeds
-   those it was optimized for by more than ``rtol`` (the spreads depend on the design); then
-   check the final design by a fresh sample: the fraction of samples meeting each constraint.
+   shifts only grow and the loop cannot cycle; the off-state cap follows the floor), until no
+   shift of the new design exceeds those it was optimized for by more than ``rtol`` (the
+   spreads depend on the design); then check the final design by a fresh sample: the fraction
+   of samples meeting each constraint.
 
 The tolerances are SI numbers here (solvers know no YAML) and have no default: the project's
 ``robust`` variant reads them from its default study, ``robustness/default.yaml``, where they
@@ -164,10 +165,11 @@ def margin_shifts(geometry: DamperGeometry, problem: optimization.DesignProblem,
     """Per constraint: how far to move its limit inward, max(0, nominal - mean) + k std of its
     sampled margin, k = ``sigmas`` (dimensionless); in the margin's unit (N, T, A/mm^2 or m, as
     the margin's name says). The coil's heating is one-sided: a margin it lowers (the forces) is
-    taken over the sampled rise; a margin it raises on average (flux densities, current density)
-    over the same samples with a cold coil, its worst end for them, so that the heating's spread
-    is not counted against it (until 2026-12-25 it was, which moved the steel's limit to 1.374 T
-    where about 1.475 T kept P near 1: a review's finding). Samples without a finite margin (not a
+    taken over the sampled rise; a margin it raises (flux densities, current density) over the
+    same samples with a cold coil, its worst end for them, so that the heating's spread is not
+    counted against it: per sample, the smaller of the two margins (until 2026-12-25 the heating
+    was counted against every margin, which moved the steel's limit to 1.374 T where about
+    1.475 T kept P near 1: a review's finding). Samples without a finite margin (not a
     geometry) are left out of the mean and std; SolverError when they are more than a tenth, or
     the nominal margin is not finite."""
     nominal = optimization.evaluate(geometry, problem, fluid=fluid).margins
@@ -175,9 +177,7 @@ def margin_shifts(geometry: DamperGeometry, problem: optimization.DesignProblem,
     cold = sampled_margins(geometry, problem, spread.cold(), fluid=fluid)
     shifts = {}
     for name in warm:
-        both = np.isfinite(warm[name]) & np.isfinite(cold[name])
-        helped = bool(np.any(both)) and float(np.mean(warm[name][both] - cold[name][both])) > 0.0
-        values = cold[name] if helped else warm[name]
+        values = np.minimum(warm[name], cold[name])  # per sample the worse of the sampled rise and a cold coil
         finite = values[np.isfinite(values)]
         if finite.size < 0.9 * values.size or not math.isfinite(nominal[name]):
             raise SolverError(f"{name}: the margin is not finite at the design or in more than a tenth of the "
@@ -224,7 +224,7 @@ class RobustDesign:
     iterations: int
     pass_fraction: dict[str, float]
     check_samples: int
-    settled: bool = True  # the shifts changed by less than rtol in the last iteration
+    settled: bool  # no shift of the final design exceeds those it was optimized for by more than rtol
 
 
 def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT_SIGMAS,
@@ -250,10 +250,11 @@ def chance_constrained_design(*, tolerances: Tolerances, sigmas: float = DEFAULT
         result = optimization.optimize(problem=tightened(problem, shifts), min_step=1e-4, fluid=fluid)
         geometry = result.geometry
         new = margin_shifts(geometry, problem, spread, sigmas, fluid=fluid)
-        settled = all(new[k] <= shifts[k] + rtol * max(abs(shifts[k]), 1e-12) for k in shifts)
-        if settled:
-            break
-        shifts = {k: max(shifts[k], new[k]) for k in shifts}  # only ever tighter: the loop cannot cycle
+        settled = all(new[k] <= shifts[k] + rtol * max(abs(shifts[k]), 1e-12)
+                      for k in shifts if k not in UNCHECKED)
+        if settled or iteration == iterations:
+            break  # ``shifts`` are those the design was optimized for
+        shifts = {k: max(shifts[k], new[k]) for k in shifts}  # the shifts only grow: the loop cannot cycle
     if result is None:
         raise ParameterError("needs at least one iteration", element="iterations")
     check = sample_spread(tolerances, 4 * samples, seed + 1, problem.max_current_a)
@@ -275,8 +276,10 @@ def robust_design(tolerances: Tolerances, force_range_n: tuple[float, float] | N
 
 
 SOURCE = ("computed by mrdamper.solvers.robust_design.robust_design (saturation-aware optimum with 3-sigma "
-          "margins under the tolerances of the project's robustness/default.yaml; where no design meets every "
-          "margin, the optimum of the penalised violations: see its pass fractions and docs/robustness.md)")
+          "margins under the tolerances of the project's robustness/default.yaml, every constraint met in at "
+          "least 99 % of the check samples)")
+#: The share of the check samples every constraint of a generated robust design must meet.
+GENERATED_PASS_FRACTION = 0.99
 
 
 def generated_geometry(paths: Mapping[str, str], tolerances: Tolerances,
@@ -286,8 +289,19 @@ def generated_geometry(paths: Mapping[str, str], tolerances: Tolerances,
     """What a variant generator returns for the robust design: {paths[name]: (metres, "m", source)}
     for ``piston_radius``, ``core_radius``, ``pole_length``, ``gap``, ``cylinder_thickness`` and
     ``rod_radius`` (Rc / 2, as the optimized variant), ``paths`` naming the model value of each;
-    the tolerances, force targets and limits as for :func:`robust_design`."""
-    values = robust_design(tolerances, force_range_n, velocity_m_per_s, limits).geometry.design_lengths()
+    the tolerances, force targets and limits as for :func:`robust_design`. SolverError when the
+    design did not settle, violates a tightened limit, or meets a constraint in fewer than
+    :data:`GENERATED_PASS_FRACTION` of its check samples: a variant is never a design that only
+    comes close."""
+    design = robust_design(tolerances, force_range_n, velocity_m_per_s, limits)
+    problems = [f"its margins did not settle in {design.iterations} iterations"] * (not design.settled)
+    problems += [f"{name} violated by {-margin:.3g}" for name, margin in design.result.best.margins.items()
+                 if margin < -1e-9 and name not in UNCHECKED]
+    problems += [f"{name} met in {fraction:.2%} of {design.check_samples} check samples"
+                 for name, fraction in design.pass_fraction.items() if fraction < GENERATED_PASS_FRACTION]
+    if problems:
+        raise SolverError(f"no 3-sigma design under these tolerances: {'; '.join(problems)}", element="robust-geometry")
+    values = design.geometry.design_lengths()
     missing = sorted(set(values) - set(paths))
     if missing:
         raise ParameterError(f"needs a value path for {', '.join(missing)}", element="paths")

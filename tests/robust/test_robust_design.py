@@ -83,7 +83,13 @@ def test_the_robust_design_meets_every_constraint_with_high_probability() -> Non
     # the 3-sigma problem fits the 80 mm package once the coil heating is not counted against the
     # margins it only raises (a review's finding of 2026-12-25: before, the package was lost)
     design = rd.robust_design(TOLERANCES)
-    assert design.settled and design.iterations < 8
+    assert design.settled and design.iterations == 4
+    problem = optimization.saturation_aware_problem()
+    spread = rd.sample_spread(TOLERANCES, rd.DEFAULT_SAMPLES, rd.DEFAULT_SEED, problem.max_current_a)
+    own = rd.margin_shifts(design.geometry, problem, spread, 3.0)  # the design meets its own shifts
+    for name, shift in design.shifts.items():
+        if name not in rd.UNCHECKED:
+            assert own[name] <= 1.05 * shift + 1e-12, (name, own[name], shift)
     violated = {name for name, margin in design.result.best.margins.items() if margin < -1e-9}
     assert violated == set()
     below = {name for name, fraction in design.pass_fraction.items() if fraction < 0.99}
@@ -229,3 +235,20 @@ def test_a_margin_that_is_not_finite_in_many_samples_is_an_error_not_a_zero_shif
     spread = rd.sample_spread(broken, 40, seed=3, max_current_a=2.0)
     with pytest.raises(SolverError, match="more than a tenth of the 40 samples"):
         rd.margin_shifts(optimization.optimized_geometry(), problem, spread, 3.0)
+
+
+def test_the_cold_end_is_the_current_at_the_low_end_of_the_rise() -> None:
+    warm = dataclasses.replace(TOLERANCES, coil_temperature_rise_k=(20.0, 60.0))
+    spread = rd.sample_spread(warm, 200, seed=2, max_current_a=2.0)
+    assert spread.cold_current_a == pytest.approx(2.0 / (1 + 0.00393 * 20.0))
+    assert spread.cold_current_a >= spread.current_a.max()
+    assert np.all(spread.cold().current_a == spread.cold_current_a)
+
+
+def test_a_design_that_did_not_settle_is_no_variant(monkeypatch: pytest.MonkeyPatch) -> None:
+    # two iterations leave the default loop unsettled, over the package: the generator refuses it
+    unsettled = rd.chance_constrained_design(tolerances=TOLERANCES, iterations=2)
+    assert not unsettled.settled
+    monkeypatch.setattr(rd, "robust_design", lambda *args: unsettled)
+    with pytest.raises(SolverError, match="did not settle in 2 iterations.*outer_diameter_m"):
+        rd.generated_geometry(PATHS, TOLERANCES)
