@@ -207,6 +207,7 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
     import distributed  # noqa: PLC0415
 
     plans = {workers: _samples(workers * count) for workers in (1, 2)}
+    tasks = {workers: batches(None, None, study, inputs) for workers, (study, inputs) in plans.items()}
     with contextlib.ExitStack() as stack:
         clusters = {}
         for workers, (study, _inputs) in plans.items():
@@ -219,12 +220,10 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
         runs: dict[int, list[tuple[float, float, float]]] = {1: [], 2: []}
         for round_ in range(repeat):
             for workers in (1, 2) if round_ % 2 == 0 else (2, 1):  # a steady drift falls on either side in turn
-                study, inputs = plans[workers]
                 address, pids, _ = clusters[workers]
                 others = [os.getpid(), *clusters[3 - workers][1]]  # the client, both schedulers, the idle cluster
-                tasks = batches(None, None, study, inputs)
                 cpu_before, rest_before, begun = _cpu_seconds(pids), _cpu_seconds(others), time.perf_counter()
-                run_batches(tasks, scheduler=address)
+                run_batches(tasks[workers], scheduler=address)
                 runs[workers].append((time.perf_counter() - begun, _cpu_seconds(pids) - cpu_before,
                                       _cpu_seconds(others) - rest_before))
     best = {}

@@ -27,7 +27,6 @@ and line, all at once.
 
 from __future__ import annotations
 
-import difflib
 import math
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -45,6 +44,7 @@ from mrdamper.errors import (
 )
 from mrdamper.robust import distributions as dist
 from mrdamper.robust.sampling import PLANS, correlation_factor, sobol_base
+from mrdamper.sysml.assembly import did_you_mean
 from mrdamper.sysml.elements import Requirement, Strict, ValueProperty
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.sysml.units import convert, difference_unit, has_offset, is_finite_number, parse_quantity
@@ -292,9 +292,7 @@ def _input(path: str, spec: InputSpec, model: SystemModel, file: Path, lines: Li
     line = lines.line_of(("inputs", path))
     values = set(model.ids("value"))
     if path not in values:
-        hint = difflib.get_close_matches(path, sorted(values), n=1, cutoff=0.75)
-        also = f" (did you mean {hint[0]!r}?)" if hint else ""
-        raise LoadError(f"inputs: no model value {path!r}{also}", file=file, line=line)
+        raise LoadError(f"inputs: no model value {path!r}{did_you_mean(path, sorted(values))}", file=file, line=line)
     prop = model.element(path)
     if not isinstance(prop, ValueProperty) or prop.is_text:
         raise LoadError(f"inputs: {path} is a text value; only numbers can be sampled", file=file, line=line)
@@ -410,9 +408,8 @@ def _check_targets(doc: StudyDocument, model: SystemModel, file: Path, lines: Li
     for rid, target in doc.targets.items():
         line = lines.line_of(("targets", rid))
         if rid not in ids:
-            hint = difflib.get_close_matches(rid, ids, n=1, cutoff=0.75)
-            also = f" (did you mean {hint[0]!r}?)" if hint else ""
-            problems.append(LoadError(f"targets: no requirement {rid!r}{also}", file=file, line=line))
+            problems.append(LoadError(f"targets: no requirement {rid!r}{did_you_mean(rid, ids)}", file=file,
+                                      line=line))
         elif not 0.0 < target < 1.0:
             # a Wilson lower bound is below 1 for any count (n / (n + z^2) at n of n): 1 is never shown
             problems.append(LoadError(f"targets: {rid}: a probability in (0, 1), got {target!r} (no number of "
@@ -428,9 +425,8 @@ def _check_held(doc: StudyDocument, model: SystemModel, sampled: list[str], file
         if usage in doc.hold[:n]:
             problems.append(LoadError(f"hold: {usage} is listed twice", file=file, line=line))
         elif usage not in usages:
-            hint = difflib.get_close_matches(usage, usages, n=1, cutoff=0.75)
-            also = f" (did you mean {hint[0]!r}?)" if hint else ""
-            problems.append(LoadError(f"hold: no constraint usage or analysis {usage!r}{also}", file=file, line=line))
+            problems.append(LoadError(f"hold: no constraint usage or analysis {usage!r}{did_you_mean(usage, usages)}",
+                                      file=file, line=line))
         elif usage in producers:
             problems.append(LoadError(f"hold: {usage} computes the sampled input {producers[usage]}", file=file,
                                       line=line))

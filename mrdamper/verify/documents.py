@@ -19,7 +19,6 @@ model), constants, bindings (parameter: value path) and the requirements it veri
 
 from __future__ import annotations
 
-import difflib
 import functools
 import typing
 from pathlib import Path
@@ -29,6 +28,7 @@ from pydantic import BaseModel, Field, ValidationError, field_validator
 
 from mrdamper.errors import LoadError, MrdamperError, raise_all
 from mrdamper.sysml import criteria
+from mrdamper.sysml.assembly import did_you_mean
 from mrdamper.sysml.elements import (
     AnalysisCase,
     Binding,
@@ -120,8 +120,7 @@ def _key_hint(key: str, schema: type[BaseModel] | None) -> str:
     known = _known_keys(schema) if schema is not None else ()
     if key in known:
         return " here (it is a key at another level of the document)"
-    hint = difflib.get_close_matches(key, known, n=1, cutoff=0.75)
-    return f" (did you mean {hint[0]!r}?)" if hint else ""
+    return did_you_mean(key, known)
 
 
 def _validation_errors(err: ValidationError, path: Path, lines: LineIndex,
