@@ -8,8 +8,10 @@ Prints, with ``python benchmarks/robust.py [--per-sample B] [--per-worker N] [--
    walks, as a study's worker runs (medians of ``K`` evaluations and of
    ``K`` batches), with nothing held and with the study's held usages (the PID design, the skyhook
    band), against the target (within 3 x the warm evaluation divided by the number of
-   requirements), and the share of a sample the FEM cross-check of the magnetics takes (the usages
-   typed ``MagneticsCrossCheck``: three currents of one geometry), in one batch and in a loop of
+   requirements); the share of the warm evaluation its compiled RK4 loops take, against the share
+   of it the target allows a whole sample; and the share of a sample the FEM cross-check of the
+   magnetics takes (the usages typed ``MagneticsCrossCheck``: three currents of one geometry), in
+   one batch and in a loop of
    one evaluation per sample; where a sample's time goes, block by block; and the time of the
    compiled quarter-car RK4 loops alone, per sample (the floor no batching of the rest can go
    below) against the same target, and by damper model and controller;
@@ -30,9 +32,11 @@ from __future__ import annotations
 
 import argparse
 import collections
+import contextlib
 import os
 import statistics
 import time
+from collections.abc import Iterator
 
 from mrdamper import cli
 
@@ -86,17 +90,24 @@ def per_sample_cost(count: int, repeat: int = 3) -> None:
     base = nominal(None, None)
     print(f"load + nominal evaluation: {time.perf_counter() - started:.1f} s "
           f"({len(base.requirement_ids)} requirements, variant {base.project.variant})")
-    runs = []
+    runs, kernel_runs = [], []
     for _ in range(repeat):
-        started = time.perf_counter()
-        evaluation = Evaluator(cache=ResultStore()).evaluate(base.project.model)  # type: ignore[arg-type]
-        judge(base.project.model, evaluation)
-        runs.append(time.perf_counter() - started)
+        with kernel_clock() as by_kind:
+            started = time.perf_counter()
+            evaluation = Evaluator(cache=ResultStore()).evaluate(base.project.model)  # type: ignore[arg-type]
+            judge(base.project.model, evaluation)
+            runs.append(time.perf_counter() - started)
+        kernel_runs.append(_totals(by_kind))
     verify_s = statistics.median(runs)
     study, inputs = _samples(count * repeat)
     n = len(base.requirement_ids)
     print(f"one warm evaluation of every requirement, no cached result: {verify_s:.2f} s, the median of {repeat} "
           f"({min(runs):.2f}-{max(runs):.2f} s; {1e3 * verify_s / n:.1f} ms per requirement)")
+    share = statistics.median(k[2] / r for k, r in zip(kernel_runs, runs, strict=True))
+    allowed = 100 * TARGET_SAMPLE_FACTOR / n
+    print(f"  of which the compiled quarter-car RK4 loops: {kernel_runs[0][1]:,.0f} steps, {100 * share:.1f} % of the "
+          f"evaluation (the median of {repeat}), where the target allows a whole sample {allowed:.1f} % of it "
+          f"({TARGET_SAMPLE_FACTOR:g} / {n})")
     sample_s = 0.0
     for held in ((), study.held):
         prepared(None, None, study.paths, held)
@@ -116,7 +127,7 @@ def per_sample_cost(count: int, repeat: int = 3) -> None:
           f"{1e3 * target_s:.0f} ms; the study's sample: {1e3 * sample_s:.0f} ms, "
           f"{'met' if sample_s <= target_s else 'not met'} ({sample_s / target_s:.1f} x the target)")
     fem_share(study, inputs[:count])
-    kernel_floor(study, inputs[:count], target_s)
+    kernel_floor(study, inputs[:count], target_s, kernel_runs[0][1])
 
 
 def fem_share(study: Study, inputs: np.ndarray) -> None:
@@ -150,14 +161,12 @@ def fem_share(study: Study, inputs: np.ndarray) -> None:
                                                           for block, seconds in by_block.most_common(8)))
 
 
-def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
-    """The compiled quarter-car RK4 loops' own time in one batch of the study (timed around each
-    call of :func:`mrdamper.solvers.integrators.batch`, every simulation's kernel), per sample,
-    against the per-sample target: a floor that batching the rest of the evaluation cannot lower;
-    and the same by damper model and controller (the designed damper's ``tanh`` and the stages'
-    chain of divisions are where a step's time goes)."""
+@contextlib.contextmanager
+def kernel_clock() -> Iterator[collections.defaultdict[tuple[int, int, int], list[float]]]:
+    """Time every call of :func:`mrdamper.solvers.integrators.batch` (every simulation's compiled
+    RK4 loop) made inside the block: yields {(damper kind, controller code, variants a call):
+    [calls, variant steps, seconds]}, filled as the calls return."""
     from mrdamper.solvers import integrators  # noqa: PLC0415
-    from mrdamper.solvers.dampers import DAMPER_KINDS  # noqa: PLC0415
 
     kernel = integrators.batch
     by_kind: collections.defaultdict[tuple[int, int, int], list[float]] = collections.defaultdict(lambda: [0, 0, 0.0])
@@ -175,17 +184,39 @@ def kernel_floor(study: Study, inputs: np.ndarray, target_s: float) -> None:
 
     integrators.batch = timed
     try:
-        evaluate_batch(BatchTask(None, None, study.paths, study.held, inputs, 0))
+        yield by_kind
     finally:
         integrators.batch = kernel
-    count = inputs.shape[0]
+
+
+def _totals(by_kind: collections.defaultdict[tuple[int, int, int], list[float]]) -> tuple[float, float, float]:
+    """(kernel calls, variant steps, seconds) over every entry of :func:`kernel_clock`'s record."""
     calls, steps, spent = (sum(e[i] for e in by_kind.values()) for i in range(3))
+    return calls, steps, spent
+
+
+def kernel_floor(study: Study, inputs: np.ndarray, target_s: float, evaluation_steps: float) -> None:
+    """The compiled quarter-car RK4 loops' own time in one batch of the study (timed around each
+    call of :func:`mrdamper.solvers.integrators.batch`, every simulation's kernel), per sample,
+    against the per-sample target: a floor that batching the rest of the evaluation cannot lower;
+    its steps a sample against the ``evaluation_steps`` of one warm evaluation;
+    and the same by damper model and controller (the designed damper's ``tanh`` and the stages'
+    chain of divisions are where a step's time goes)."""
+    from mrdamper.solvers import integrators  # noqa: PLC0415
+    from mrdamper.solvers.dampers import DAMPER_KINDS  # noqa: PLC0415
+
+    with kernel_clock() as by_kind:
+        evaluate_batch(BatchTask(None, None, study.paths, study.held, inputs, 0))
+    count = inputs.shape[0]
+    calls, steps, spent = _totals(by_kind)
     if not steps:
         print("the compiled quarter-car RK4 loops: not called (every simulation ran another way)")
         return
     print(f"the compiled quarter-car RK4 loops alone: {calls / count:.1f} kernel calls and {steps / count:,.0f} "
           f"steps a sample in {1e3 * spent / count:.0f} ms ({1e9 * spent / steps:.0f} ns a step) = "
-          f"{spent / count / target_s:.1f} x the per-sample target by themselves")
+          f"{spent / count / target_s:.1f} x the per-sample target by themselves; "
+          f"{'the same steps as' if steps / count == evaluation_steps else 'against'} the warm evaluation's "
+          f"{evaluation_steps:,.0f}")
     kinds = {cls.kind: name for name, cls in DAMPER_KINDS.items()}
     controllers = {code: name for name, code in integrators.CONTROLLER_CODES.items()}
     for (kind, controller, variants), (n, k_steps, seconds) in sorted(by_kind.items(), key=lambda e: -e[1][2]):
@@ -202,8 +233,6 @@ def throughputs(count: int, repeat: int = 1) -> tuple[float, float, float]:
     machine's speed during the benchmark falls on both sides of each pair rather than on one of
     them, and a steady drift on either side in turn. Returns (1-worker best, 2-worker best,
     median paired ratio)."""
-    import contextlib  # noqa: PLC0415
-
     import distributed  # noqa: PLC0415
 
     plans = {workers: _samples(workers * count) for workers in (1, 2)}

@@ -25,7 +25,6 @@ variant, ``base``: the model's own defaults.
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -33,6 +32,7 @@ from pathlib import Path
 from pydantic import Field, ValidationError
 
 from mrdamper.errors import LoadError, MrdamperError, UnitError, raise_all
+from mrdamper.sysml.assembly import did_you_mean
 from mrdamper.sysml.elements import Block, Element, Requirement, Strict, ValueProperty
 from mrdamper.sysml.units import constant_value, convert
 from mrdamper.verify.documents import load_document
@@ -126,8 +126,7 @@ def resolve(variants: Mapping[str, Variant], name: str, *, where: Path) -> list[
     current: str | None = name
     while current is not None:
         if current not in variants:
-            hint = difflib.get_close_matches(current, list(variants), n=1)
-            also = f" (did you mean {hint[0]!r}?)" if hint else ""
+            also = did_you_mean(current, variants)
             origin = chain[-1].file if chain else where
             raise LoadError(f"unknown variant {current!r}{also}; choose one of {', '.join(sorted(variants))}",
                             file=origin)
@@ -163,8 +162,7 @@ def _reader(index: Mapping[str, ValueProperty], limits: Mapping[str, tuple[float
                                 f"{unit}: {err.message}") from None
         prop = index.get(path)
         if prop is None or prop.is_text or prop.default is None:
-            hint = difflib.get_close_matches(path, list(index), n=1)
-            also = f" (did you mean {hint[0]!r}?)" if hint else ""
+            also = did_you_mean(path, index)
             raise LoadError(f"reads {path!r}, which is no numeric value with a value nor a requirement with one "
                             f"threshold{also}")
         return convert(float(prop.default), prop.unit, unit)
@@ -191,8 +189,7 @@ def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str
         stated_later = {a.path for later in chain[position:] for a in later.values}
         for name, file, line in variant.generate:
             if name not in generators:
-                hint = difflib.get_close_matches(name, list(generators), n=1)
-                also = f" (did you mean {hint[0]!r}?)" if hint else ""
+                also = did_you_mean(name, generators)
                 problems.append(LoadError(f"unknown generator {name!r}{also}", file=file, line=line))
                 continue
             if not generate:
@@ -213,8 +210,7 @@ def apply(elements: list[Element], chain: list[Variant], generators: Mapping[str
 def _assign(index: Mapping[str, ValueProperty], a: Assignment, problems: list[MrdamperError]) -> None:
     prop = index.get(a.path)
     if prop is None:
-        hint = difflib.get_close_matches(a.path, list(index), n=1)
-        also = f" (did you mean {hint[0]!r}?)" if hint else ""
+        also = did_you_mean(a.path, index)
         problems.append(LoadError(f"no value property {a.path!r}{also}", file=a.file, line=a.line))
         return
     try:

@@ -252,3 +252,30 @@ def test_a_design_that_did_not_settle_is_no_variant(monkeypatch: pytest.MonkeyPa
     monkeypatch.setattr(rd, "robust_design", lambda *args: unsettled)
     with pytest.raises(SolverError, match="did not settle in 2 iterations.*outer_diameter_m"):
         rd.generated_geometry(PATHS, TOLERANCES)
+
+
+@dataclasses.dataclass
+class _Optimum:
+    """What the loop reads of an optimization: its geometry (here a design's name)."""
+
+    geometry: str
+
+
+def test_the_shifts_only_grow_so_two_designs_that_trade_margins_cannot_cycle(monkeypatch: pytest.MonkeyPatch) -> None:
+    # design X has a wide spread of margin a, design Y of margin b, and each is the optimum for the
+    # shifts the other needs: replacing the shifts by the new design's would go X, Y, X, ... unsettled;
+    # keeping the larger of each settles on a design (Z) optimized for both shifts at once
+    spreads = {"X": {"a": 1.0, "b": 0.4}, "Y": {"a": 0.4, "b": 1.0}, "Z": {"a": 0.5, "b": 0.5}}
+
+    def optimum(*, problem: dict[str, float], **_: object) -> _Optimum:
+        a, b = problem["a"], problem["b"]  # the fake tightened problem is the shifts themselves
+        return _Optimum("Y" if a > b else "X" if a < b else "Z")
+
+    monkeypatch.setattr(optimization, "optimized_geometry", lambda *args: "X")
+    monkeypatch.setattr(rd, "tightened", lambda problem, shifts: dict(shifts))
+    monkeypatch.setattr(optimization, "optimize", optimum)
+    monkeypatch.setattr(rd, "margin_shifts", lambda geometry, *args, **kwargs: dict(spreads[geometry]))
+    monkeypatch.setattr(rd, "sampled_margins", lambda geometry, *args, **kwargs: {"a": np.ones(3), "b": np.ones(3)})
+    design = rd.chance_constrained_design(tolerances=TOLERANCES, samples=8)
+    assert design.settled and design.iterations == 2 and design.geometry == "Z"
+    assert design.shifts == {"a": 1.0, "b": 1.0}
