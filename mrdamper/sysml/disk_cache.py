@@ -31,7 +31,7 @@ from mrdamper import atomic
 
 FORMAT = 1  # of the files; a new layout gets a new number (old files then read as absent)
 MAX_BYTES = 512 * 2**20  # the disk folder is pruned to this, least recently used first
-DEPENDENCIES = ("numpy", "scipy", "numba", "control", "pint")  # their versions enter the code digest
+DEPENDENCIES = ("numpy", "scipy", "numba", "control", "pint", "scikit-fem")  # their versions enter the code digest
 
 Entry = tuple[dict[str, float], dict[str, np.ndarray], dict[str, str]]  # outputs, series, measures
 CACHE_ENV = "MRDAMPER_CACHE_DIR"  # a cache folder for every project, in place of each one's own

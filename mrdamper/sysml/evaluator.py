@@ -5,9 +5,10 @@ Evaluates constraint usages and analysis cases in dependency order
 parameter's unit with pint, caching each node's result by a hash of everything it depends
 on (:meth:`Evaluator._key`; the store is :class:`~mrdamper.sysml.disk_cache.EvaluationCache`,
 in memory or on disk), and recording provenance (the inputs that produced each value) and
-the time per node. A node that raises or returns a non-finite number is an ERROR that
-reaches every node downstream; it never becomes a number, and it is never cached (it runs
-again next time, so a failure is never hidden by an old entry).
+the time per node. A node that raises is an ERROR that reaches every node downstream; an
+output that is NaN is an ERROR of the values it feeds (not of its sibling outputs); neither is
+cached (it runs again next time, so a failure is never hidden by an old entry). An infinite
+output (a response that never settles) is a value, and the verdicts judge it.
 """
 
 from __future__ import annotations
@@ -267,7 +268,7 @@ class Evaluator:
                               message=f"{type(err).__name__}: {err}", computed=True)
         if not self._keep_series:
             series, measures = {}, {}
-        if cache:
+        if cache and not any(math.isnan(v) for v in outputs.values()):  # a NaN is an ERROR downstream: not kept
             self._cache.put(key, (outputs, series, measures))
         return NodeResult(node_id, NodeStatus.OK, inputs, outputs, series, seconds, measures=measures,
                           computed=True)

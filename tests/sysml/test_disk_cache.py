@@ -188,3 +188,26 @@ def test_the_built_in_project_after_a_gap_change_recomputes_exactly_what_the_gap
     assert set(changed.evaluation.computed) == moved
     assert len(moved) > len(downstream) / 2
     assert all(r.status is NodeStatus.OK for r in changed.evaluation.nodes.values())
+
+
+def test_every_library_the_physics_imports_enters_the_code_digest() -> None:
+    # a cached result is only as current as the libraries that computed it: each third-party package
+    # that the solvers or the model import (at the top or inside a function) must be in DEPENDENCIES
+    import ast  # noqa: PLC0415
+    import sys  # noqa: PLC0415
+    from importlib import metadata  # noqa: PLC0415
+
+    root = Path(__file__).resolve().parents[2]
+    imported: set[str] = set()
+    for path in [*(root / "mrdamper" / "solvers").rglob("*.py"), *(root / "model").rglob("*.py")]:
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                imported.update(alias.name.split(".")[0] for alias in node.names)
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                imported.add(node.module.split(".")[0])
+    distributions = metadata.packages_distributions()
+    third_party = {dist.lower() for name in imported - set(sys.stdlib_module_names) - {"mrdamper", "model"}
+                   for dist in distributions.get(name, [name])}
+    third_party.discard("pyyaml")  # the model reads its study with it; the values it reads are in the keys
+    assert {"numpy", "scipy", "numba", "scikit-fem"} <= third_party  # the scan sees the solvers' imports
+    assert third_party <= {name.lower() for name in disk_cache.DEPENDENCIES}

@@ -70,6 +70,14 @@ def test_a_nan_output_is_an_error_of_its_value_and_not_of_its_siblings():
     assert result.values["U.z"].status is NodeStatus.OK and result.values["U.z"].value == 2.0
 
 
+def test_a_nan_output_is_not_cached_so_it_runs_again():
+    evaluator = Evaluator()
+    model = _model_returning(float("nan"))
+    first, second = evaluator.evaluate(model), evaluator.evaluate(model)
+    assert not first.nodes["U"].cached and not second.nodes["U"].cached
+    assert second.values["U.y"].status is NodeStatus.ERROR
+
+
 def test_an_infinite_output_is_judged_not_errored():
     model = _model_returning(float("inf"))
     model_req = Requirement(id="R", text="y shall stay below 5 m.", level="system", verified_by=["U"],
