@@ -123,7 +123,8 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
         raise OutputError(f"cannot be resolved: {err}", element=str(target)) from None
     if resolved == where or resolved in where.parents:
         raise OutputError("is the working folder or holds it; the reports replace their folder whole, so "
-                          "give a folder of their own (e.g. build/reports)", element=str(target))
+                          "give a folder of their own (such as the default, build/verify or build/robust)",
+                          element=str(target))
     if target.is_symlink():
         raise OutputError(f"is a symbolic link (to {os.readlink(target)}); the reports replace their folder "
                           "whole, so give the folder itself", element=str(target))

@@ -18,6 +18,7 @@ import signal
 import sys
 import traceback
 from collections.abc import Iterator, Sequence
+from typing import NoReturn
 
 
 def limit_blas_threads() -> None:
@@ -49,10 +50,18 @@ class Terminated(BaseException):  # noqa: N818 - a signal, like KeyboardInterrup
     """SIGTERM, raised in the main thread so that what is being written is cleaned up."""
 
 
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one ``error:`` line, as every other error is."""
+
+    def error(self, message: str) -> NoReturn:
+        """Print ``error: <prog>: <message>`` and a pointer to ``--help`` on stderr; exit 2."""
+        self.exit(2, f"error: {self.prog}: {message} (see {self.prog} --help)\n")
+
+
 def build_parser(entries: Sequence[Entry], command: Command | None = None) -> argparse.ArgumentParser:
     """The parser of every registered command; only ``command`` (the one asked for, loaded)
-    gets its arguments, the others are listed by name and help."""
-    parser = argparse.ArgumentParser(
+    gets its arguments, the others are listed by name and help. A usage error is one line."""
+    parser = _Parser(
         prog="mrdamper",
         description="Requirements-traced engineering model of an MR damper suspension.",
         epilog=EXIT_CODES,

@@ -86,3 +86,12 @@ def test_the_command_word_is_the_first_word_that_is_not_an_option(argv: list[str
 def test_an_unknown_command_is_a_usage_error(capsys: pytest.CaptureFixture[str]) -> None:
     assert main(["verfy"]) == 2
     assert "invalid choice: 'verfy'" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("argv", "says"), [(["robust", "--samples", "abc"], "mrdamper robust: argument --samples"),
+                                            (["verify", "--bogus"], "unrecognized arguments: --bogus")])
+def test_a_usage_error_is_one_error_line_and_exit_2(capsys: pytest.CaptureFixture[str], argv: list[str],
+                                                     says: str) -> None:
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and err.startswith("error: ") and says in err and "--help" in err

@@ -42,7 +42,19 @@ def _line(r: dict[str, Any]) -> str:
     apart = (f"; own criterion alone P {own['p_pass']:.4f}" if own is not None and own["passes"] != r["passes"]
              else "")
     return (f"{r['id']:<16} {r['nominal']['status']:<12} {r['p_pass']:8.4f} [{lo:.4f}, {hi:.4f}]  "
-            f"{target:<16} {drives}{apart}")
+            f"{target:<16} {_spread(r):<{SPREAD_WIDTH}} {drives}{apart}")
+
+
+SPREAD_WIDTH = 32
+
+
+def _spread(r: dict[str, Any]) -> str:
+    """The value's median and 5-95 % range with its unit ('—' for a requirement without one)."""
+    q = r["value_quantiles"]
+    if not q:
+        return "—"
+    unit = f" {r['unit']}" if r["unit"] else ""
+    return f"{q['p50']:.4g} [{q['p05']:.4g}, {q['p95']:.4g}]{unit}"
 
 
 def _plural(count: int, word: str) -> str:
@@ -106,7 +118,8 @@ def _run(args: argparse.Namespace) -> int:
     if args.json:
         print(render_json(data), end="")
         return 1 if failed else 0
-    print(f"{'requirement':<16} {'nominal':<12} {'P(PASS)':>8} {'95 % Wilson':<17} {'target':<16} driver")
+    print(f"{'requirement':<16} {'nominal':<12} {'P(PASS)':>8} {'95 % Wilson':<17} {'target':<16} "
+          f"{'value: median [5 %, 95 %]':<{SPREAD_WIDTH}} driver")
     for row in data["requirements"]:
         print(_line(row))
     print(f"{_plan_words(data['plan'])} of {len(data['requirements'])} requirements on {result.where} in "

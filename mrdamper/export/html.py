@@ -51,9 +51,10 @@ def _tree(rows: dict[str, dict[str, Any]]) -> str:
 
 
 def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: str | None = None,
-                coverage: Sequence[Finding] = ()) -> str:
+                coverage: Sequence[Finding] = (), study: str | None = None) -> str:
     """The page; ``diagrams`` are relative links to rendered views, ``site`` to the site's index,
-    ``coverage`` the findings of the full rule set (listed after the matrix)."""
+    ``coverage`` the findings of the full rule set (listed after the matrix), ``study`` to the
+    robustness study of the same design."""
     rows = {r["id"]: r for r in data["requirements"]}
     s = data["summary"]
     title = f"Traceability: {data['project']} ({data['variant']})"
@@ -63,6 +64,8 @@ def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: s
          f"{s['not_verified']} not verified.</p>"),
         (f'<p>Browse the <a href="{escape(site)}">traceability site</a>: a page per requirement, block and '
          "case, and every diagram with linked boxes.</p>") if site else "",
+        (f'<p>The <a href="{escape(study)}">robustness study</a> of this design: the probability that each '
+         "requirement holds under its tolerances.</p>") if study else "",
         "<h2>Requirement tree</h2>", _tree(rows),
         "<h2>Matrix</h2>",
         ("<table><tr><th>id</th><th>name</th><th>level</th><th>status</th><th>value</th><th>criterion</th>"

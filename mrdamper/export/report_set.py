@@ -71,9 +71,11 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
     return ReportSet(data, files)
 
 
-def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | None = None) -> dict:
+def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | None = None, *,
+               study: str | None = None) -> dict:
     """The files of :func:`write_all` into ``staging``, a folder being written (another report
-    set's, as the robustness study's, may hold them too); the traceability data."""
+    set's, as the robustness study's, may hold them too, ``study`` naming its page relative to the
+    folder: the matrix and the site then link it); the traceability data."""
     data = traceability.matrix(run.project.name, run.project.variant, run.verdicts)
     renders = None if run.cache_folder is None else run.cache_folder / RENDER_FOLDER
     with render.kept_in(renders):
@@ -87,10 +89,11 @@ def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | N
         diagrams = write_diagrams(run.project.model, staging / DIAGRAMS_FOLDER, verdicts=run.verdicts,
                                   evaluation=run.evaluation)
         links = sorted(str(p.relative_to(staging)) for p in diagrams)
-        page = render_html(data, diagrams=links, site=f"{SITE_FOLDER}/index.html", coverage=run.project.coverage)
+        page = render_html(data, diagrams=links, site=f"{SITE_FOLDER}/index.html", coverage=run.project.coverage,
+                           study=study)
         atomic.write_text(staging / "traceability.html", page)
         atomic.write_text(staging / "junit.xml", render_junit(data))
-        write_site(run, data, staging, baseline)
+        write_site(run, data, staging, baseline, study=study is not None)
     return data
 
 

@@ -36,7 +36,8 @@ TARGET_COLOURS = {"met": COLOURS["PASS"], "missed": COLOURS["FAIL"], "unproven":
 CSV_COLUMNS = ("id", "name", "level", "nominal_status", "samples", "passes", "fails", "errors", "not_verified",
                "p_pass", "p_low", "p_high", "target", "target_status", "unit", "value_p05", "value_p50", "value_p95",
                "margin_p05", "margin_p50", "margin_p95", "driver", "driver_measure", "driver_index", "strongest",
-               "strongest_measure", "strongest_index", "strongest_p", "strongest_low", "sensitivity_on")
+               "strongest_measure", "strongest_index", "strongest_p", "strongest_low", "sensitivity_on",
+               "criterion", "own_p_pass", "own_p_low", "own_p_high")  # own_*: a parent's own criterion alone
 
 
 def _finite(data: Any) -> Any:  # noqa: ANN401 - any JSON value
@@ -58,12 +59,13 @@ def render_json(data: dict[str, Any]) -> str:
 def _row(r: dict[str, Any]) -> list[Any]:
     value, margin = r["value_quantiles"] or {}, r["margin_quantiles"] or {}
     driver, strongest = r["sensitivity"]["driver"] or {}, r["sensitivity"].get("strongest") or {}
+    own = r["own_criterion"] or {}
     return [r["id"], r["name"], r["level"], r["nominal"]["status"], r["samples"], r["passes"], r["fails"],
             r["errors"], r["not_verified"], r["p_pass"], *r["interval"], r["target"], r["target_status"], r["unit"],
             value.get("p05"), value.get("p50"), value.get("p95"), margin.get("p05"), margin.get("p50"),
             margin.get("p95"), driver.get("input"), driver.get("measure"), driver.get("index"), strongest.get("input"),
             strongest.get("measure"), strongest.get("index"), strongest.get("p"), strongest.get("low"),
-            r["sensitivity"]["on"]]
+            r["sensitivity"]["on"], r["criterion"], own.get("p_pass"), *own.get("interval", (None, None))]
 
 
 def render_csv(data: dict[str, Any]) -> str:
@@ -120,7 +122,9 @@ def render_histogram(row: dict[str, Any]) -> bytes:
     axes.set_xlabel(f"{row['criterion']}" if row["criterion"] else row["id"], fontsize=7)
     axes.set_ylabel("samples", fontsize=7)
     axes.tick_params(labelsize=7)
-    axes.set_title(f"{row['id']}: P(PASS) = {row['p_pass']:.4f}", fontsize=8)
+    own = row.get("own_criterion")
+    alone = "" if own is None else f", its own criterion alone {own['p_pass']:.4f}"  # a parent: children apart
+    axes.set_title(f"{row['id']}: P(PASS) = {row['p_pass']:.4f}{alone}", fontsize=8)
     figure.tight_layout()
     buffer = io.BytesIO()
     figure.savefig(buffer, format="png", metadata={"Software": None})
@@ -148,7 +152,7 @@ def describe_driver(sensitivity: dict[str, Any]) -> str:
     test, or why there is none (the output does not vary; the strongest input fails the rule)."""
     strongest = sensitivity.get("strongest")
     if strongest is None:
-        return "none (the output does not vary, or there are fewer than 3 samples)"
+        return f"none ({sensitivity.get('why', 'the output does not vary, or there are fewer than 3 samples')})"
     index = f"{strongest['measure']} {strongest['index']:+.2f}"
     if "low" in strongest:  # Sobol': the total index's 95 % interval
         test, failed = f"95 % interval from {strongest['low']:+.2f}", "its 95 % interval reaches 0"
@@ -158,6 +162,11 @@ def describe_driver(sensitivity: dict[str, Any]) -> str:
     if sensitivity["driver"] is None:
         return f"none (strongest {strongest['input']}, {index}, {failed})"
     return f"{strongest['input']} ({index}, {test})"
+
+
+#: the column heads of the sensitivity table, for the keys whose name alone would not say it
+_INDEX_HEADS = {"S1": "S1 (first order)", "ST": "ST (total)", "S1_conf": "S1 ± (95 %)", "ST_conf": "ST ± (95 %)",
+                "rho": "Spearman rho"}
 
 
 def _measured_on(sensitivity: dict[str, Any]) -> str:
@@ -223,7 +232,7 @@ def _details(r: dict[str, Any], *, linked: bool) -> str:
     indices = r["sensitivity"]["indices"]
     if indices:
         keys = [k for k in indices[0] if k != "input"]
-        head = "".join(f"<th>{escape(k)}</th>" for k in keys)
+        head = "".join(f"<th>{escape(_INDEX_HEADS.get(k, k))}</th>" for k in keys)
         body = "".join(f"<tr><td>{escape(i['input'])}</td>{''.join(_num(i[k]) for k in keys)}</tr>" for i in indices)
         on = escape(_measured_on(r["sensitivity"]))
         parts.append(f"<table><tr><th>input (on {on})</th>{head}</tr>{body}</table>")
@@ -241,7 +250,8 @@ def _errors(summary: dict[str, Any]) -> str:
     first = summary["first_error"]
     if not summary["samples_with_errors"] or first is None:
         return ""
-    return (f" {summary['samples_with_errors']} samples have an ERROR verdict (never a PASS); the first, sample "
+    count = summary["samples_with_errors"]
+    return (f" {count} sample{'s have' if count != 1 else ' has'} an ERROR verdict (never a PASS); the first, sample "
             f"{first['sample']} ({escape(first['requirement'])}): {escape(first['text'])}")
 
 
@@ -291,7 +301,7 @@ def write_report(data: dict[str, Any], out: Path, nominal: VerificationRun | Non
     written: list[Path] = []
     with atomic_folder(out, REPORT_FOLDER) as staging:
         if nominal is not None:
-            report_set.write_into(nominal, staging)
+            report_set.write_into(nominal, staging, study="robustness.html")
             written += sorted(p.relative_to(staging) for p in staging.rglob("*") if p.is_file())
         for name, text in ((MAIN_FILE, render_json(data)), ("robustness.csv", render_csv(data)),
                            ("robustness.html", render_html(data, verification=nominal is not None))):

@@ -459,7 +459,11 @@ def _marginal(spec: StudyInput, nominal: float) -> dist.Distribution:
             return dist.TruncatedNormal(centre, sigma, float(low), float(high))  # type: ignore[arg-type]
         case "uniform":
             if "low" in n:
-                return dist.Uniform(float(n["low"]), float(n["high"]))  # type: ignore[arg-type]
+                band = dist.Uniform(float(n["low"]), float(n["high"]))  # type: ignore[arg-type]
+                if not math.isnan(centre) and not band.low <= centre <= band.high:  # NaN: the centre not known yet
+                    raise ParameterError(f"the band [{band.low:.6g}, {band.high:.6g}] must contain the centre "
+                                         f"{centre:.6g}", element="low")
+                return band
             half = float(n["half_width"]) if "half_width" in n else (
                 float(n["relative_half_width"]) * abs(centre))  # type: ignore[arg-type]
             return dist.Uniform(centre - half, centre + half)

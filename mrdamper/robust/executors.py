@@ -100,7 +100,8 @@ def describe(scheduler: str | None, workers: int | None) -> str:
     if scheduler == SERIAL:
         return "this process (serial)"
     if scheduler is None:
-        return f"a local Dask cluster of {workers or os.cpu_count()} worker processes"
+        count = workers or os.cpu_count() or 1
+        return f"a local Dask cluster of {count} worker process{'es' if count != 1 else ''}"
     return f"the Dask scheduler at {scheduler}"
 
 

@@ -87,7 +87,7 @@ def _sensitivity(result: StudyResult, column: int, margin_tells_pass: bool) -> d
     if result.design.method == "sobol":
         if not estimators.varies(output):
             return {"on": on, "method": "sobol", "rule": _SOBOL_RULE, "level": None, "driver": None,
-                    "strongest": None, "indices": []}
+                    "strongest": None, "indices": [], "why": _constant(output, on)}
         found = estimators.sobol_indices(output, len(paths), seed)
         indices = [{"input": p, "S1": found["S1"][i], "S1_conf": found["S1_conf"][i], "ST": found["ST"][i],
                     "ST_conf": found["ST_conf"][i]} for i, p in enumerate(paths)]
@@ -98,8 +98,9 @@ def _sensitivity(result: StudyResult, column: int, margin_tells_pass: bool) -> d
                 "driver": strongest if low > 0.0 else None, "strongest": strongest, "indices": indices}
     chosen = output[rows]
     if chosen.size < 3 or not estimators.varies(chosen):
+        why = "fewer than 3 samples" if chosen.size < 3 else _constant(chosen, on)
         return {"on": on, "method": "spearman", "rule": _RANK_RULE, "level": SIGNIFICANCE, "driver": None,
-                "strongest": None, "indices": []}
+                "strongest": None, "indices": [], "why": why}
     rho = estimators.rank_correlations(result.inputs[rows], chosen)
     indices = [{"input": p, "rho": rho[i]} for i, p in enumerate(paths)]
     best = max(range(len(paths)), key=lambda i: _finite_or(abs(rho[i]), -math.inf))
@@ -107,6 +108,16 @@ def _sensitivity(result: StudyResult, column: int, margin_tells_pass: bool) -> d
     strongest = {"input": paths[best], "measure": "rho", "index": rho[best], "p": p_value}
     return {"on": on, "method": "spearman", "rule": _RANK_RULE, "level": SIGNIFICANCE,
             "driver": strongest if p_value < SIGNIFICANCE else None, "strongest": strongest, "indices": indices}
+
+
+def _constant(output: np.ndarray, on: str) -> str:
+    """Why an output that takes one value has no driver, in words (``on``: margin or pass)."""
+    value = float(output.flat[0])
+    if on == "pass":
+        return "every sample passes" if value == 1.0 else "no sample passes"
+    if math.isinf(value):
+        return f"the margin is {value:+} in every sample"
+    return "the margin is the same in every sample"
 
 
 def _finite_or(value: float, fallback: float) -> float:

@@ -37,6 +37,8 @@ def _run(project: Path, out: Path, capsys: pytest.CaptureFixture) -> tuple[int, 
      "    source: s\n", 7, "Part.x: low: must be below high, got low 1.8 and high 1.7 (in mm)"),
     ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    low: 11 mm\n    high: 12 mm\n"
      "    source: s\n", 7, "the truncation [11, 12] must contain the centre 10 (in mm)"),
+    ("  Part.x:\n    distribution: uniform\n    low: 100 mm\n    high: 200 mm\n    source: s\n", 6,
+     "Part.x: low: the band [100, 200] must contain the centre 10 (in mm)"),
     ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: .inf\n    source: s\n", 7,
      "inputs.Part.x.within: Input should be a finite number"),
     ("  Part.x:\n    distribution: normal\n    mean: 0 mm\n    relative_sigma: 5 %\n    source: s\n", 7,

@@ -185,6 +185,9 @@ def test_the_command_writes_the_reports_and_exits_1_on_a_missed_target(linear_pr
     assert data["plan"]["evaluations"] == 500 and data["summary"]["missed"] == 1
     csv_lines = (out / "robustness.csv").read_text().splitlines()
     assert csv_lines[0].startswith("id,name,level,nominal_status") and len(csv_lines) == 4
+    rows = {r["id"]: r for r in csv.DictReader(csv_lines)}
+    assert rows["REQ-L-001"]["criterion"] == _row(data, "REQ-L-001")["criterion"] != ""
+    assert rows["REQ-L-000"]["own_p_pass"] == "" and _row(data, "REQ-L-000")["own_criterion"] is None  # none of its own
     html = (out / "robustness.html").read_text()
     assert "histograms/REQ-L-001.png" in html and "P(PASS)" in html
     assert (out / "histograms" / "REQ-L-001.png").read_bytes().startswith(b"\x89PNG")
@@ -279,8 +282,18 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     assert {p.parts[0] for p in fresh - verified} == {"robustness.json", "robustness.csv", "robustness.html",
                                                       "histograms"}
     assert verified <= fresh and {p.parts[0] for p in fresh} <= robust_report.REPORT_FOLDER.names
-    for name in verified:
-        assert (tmp_path / "fresh" / name).read_bytes() == (tmp_path / "verified" / name).read_bytes(), name
+    study_link = ('<p>The <a href="robustness.html">robustness study</a> of this design: the probability that each '
+                  "requirement holds under its tolerances.</p>")
+    nav_link = '<a href="../robustness.html">Robustness</a>'
+    for name in verified:  # the same bytes, but for the links to the study in the matrix and the site's navigation
+        written, alone = (tmp_path / "fresh" / name).read_bytes(), (tmp_path / "verified" / name).read_bytes()
+        if name == Path("traceability.html"):
+            assert study_link.encode() in written
+            written = written.replace(study_link.encode(), b"")
+        elif name.parts[0] == "site" and name.suffix == ".html":
+            assert written.count(nav_link.encode()) == 1, name
+            written = written.replace(nav_link.encode(), b"")
+        assert written == alone, name
     page = (tmp_path / "fresh" / "robustness.html").read_text()
     assert 'href="traceability.html"' in page
     linked = re.findall(r'href="traceability.html#([^"]+)"', page)

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
+import csv
 from pathlib import Path
 
 import numpy as np
 
+from mrdamper.export import robust_report
 from mrdamper.robust import summary
 from mrdamper.robust.study import run_study
 
@@ -43,6 +45,10 @@ def test_a_parent_failing_through_its_child_is_driven_by_what_drives_the_child(l
     assert parent["own_criterion"]["p_pass"] == 1.0 and 0.5 < parent["p_pass"] == child["p_pass"] < 1.0
     assert parent["sensitivity"]["on"] == "pass" and parent["sensitivity"]["driver"]["input"] == "Part.x"
     assert child["sensitivity"]["on"] == "margin" and child["sensitivity"]["driver"]["input"] == "Part.x"
+    row = next(csv.DictReader(robust_report.render_csv(data).splitlines()))  # the CSV's first row: REQ-L-000
+    assert row["id"] == "REQ-L-000" and row["criterion"] == "PAR-WEIGHT.weight <= 1000 N"
+    own = [float(row[k]) for k in ("own_p_pass", "own_p_low", "own_p_high")]
+    assert own == [1.0, *parent["own_criterion"]["interval"]]
 
 
 def test_an_infinite_margin_keeps_a_rank_sensitivity_on_the_margin(linear_project: Path, write_study) -> None:
@@ -71,3 +77,17 @@ def test_the_first_error_is_an_error_not_an_earlier_not_verified(linear_project:
     assert _row(data, "REQ-L-002")["not_verified"] == 40
     found = data["summary"]["first_error"]
     assert (found["sample"], found["requirement"]) == (first, "REQ-L-001") and "ValueError" in found["text"]
+
+
+def test_a_margin_infinite_in_every_sample_says_so_and_warns_nothing(linear_project: Path, write_study) -> None:
+    import warnings  # noqa: PLC0415
+
+    model = linear_project / "model" / "__init__.py"
+    _edit(model, 'return {"force": 3.0 * x + 5.0}', 'return {"force": float("inf")}')  # never settles, say
+    write_study(linear_project, X_AND_K.replace("300", "20"))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # numpy's inf - inf warning used to reach the terminal
+        line = _row(summary.build(run_study(linear_project, scheduler="serial")), "REQ-L-001")
+    assert line["sensitivity"]["strongest"] is None
+    assert line["sensitivity"]["why"] == "the margin is -inf in every sample"
+    assert robust_report.describe_driver(line["sensitivity"]) == "none (the margin is -inf in every sample)"

@@ -39,12 +39,14 @@ def _element_pages(site: Site) -> dict[str, str]:
 
 
 def write_site(run: VerificationRun, data: dict[str, Any], out: Path,
-               baseline: dict[str, Any] | None = None) -> list[Path]:
+               baseline: dict[str, Any] | None = None, *, study: bool = False) -> list[Path]:
     """Write the site of one run into ``out/site`` (``out`` holds ``evidence/`` and ``diagrams/``
-    already); the written files."""
+    already, and with ``study`` a robustness study's page, which the navigation then links); the
+    written files."""
     folder = out / SITE_FOLDER
     reports = reproduction_reports(run.project.root)
-    site = Site(run, data, baseline, nav=PAGES_ALWAYS + ([links.REPRODUCTION] if reports else []))
+    site = Site(run, data, baseline, nav=PAGES_ALWAYS + ([links.REPRODUCTION] if reports else [])
+                + ([links.ROBUSTNESS] if study else []))
     pages = {links.INDEX: index_page(site), links.COVERAGE: coverage_page(site)}
     pages |= _element_pages(site)
     pages |= diagram_pages(site, out / "diagrams")

@@ -68,6 +68,7 @@ NAV: tuple[tuple[str, str], ...] = (
     (links.DIAGRAMS, "Diagrams"),
     (links.COVERAGE, "Coverage"),
     (links.REPRODUCTION, "Reproduction"),
+    (links.ROBUSTNESS, "Robustness"),
 )
 
 

@@ -16,6 +16,7 @@ ELEMENTS = "elements.html"
 DIAGRAMS = "diagrams.html"
 COVERAGE = "coverage.html"
 REPRODUCTION = "reproduction.html"
+ROBUSTNESS = "../robustness.html"  # beside the site, when a robustness study wrote the set
 EVIDENCE = "evidence"
 FIGURES = "figures"
 
