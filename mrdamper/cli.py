@@ -85,6 +85,12 @@ def build_parser(entries: Sequence[Entry], command: Command | None = None) -> ar
     return parser
 
 
+def _subparser(parser: argparse.ArgumentParser, name: str) -> argparse.ArgumentParser:
+    """The parser of the command ``name`` within ``parser``."""
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))  # noqa: SLF001
+    return sub.choices[name]
+
+
 def command_name(argv: Sequence[str]) -> str | None:
     """The command word of ``argv``: its first word that is not an option (the top-level
     options, --help and --version, take no value)."""
@@ -102,7 +108,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _report(f"command {name} cannot be loaded: {err}", debug="--debug" in words)
     parser = build_parser(REGISTRY, command)
     try:
-        args = parser.parse_args(words)
+        args, extra = parser.parse_known_args(words)
+        if extra:  # said by the command's own parser, so that the error points at its --help
+            owner = _subparser(parser, args.command) if args.command is not None else parser
+            owner.error(f"unrecognized arguments: {' '.join(extra)}")
     except SystemExit as stop:  # argparse exits 2 on bad usage, 0 on --help
         return int(stop.code or 0)
     if args.command is None or command is None:

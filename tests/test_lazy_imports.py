@@ -88,8 +88,10 @@ def test_an_unknown_command_is_a_usage_error(capsys: pytest.CaptureFixture[str])
     assert "invalid choice: 'verfy'" in capsys.readouterr().err
 
 
-@pytest.mark.parametrize(("argv", "says"), [(["robust", "--samples", "abc"], "mrdamper robust: argument --samples"),
-                                            (["verify", "--bogus"], "unrecognized arguments: --bogus")])
+@pytest.mark.parametrize(("argv", "says"), [
+    (["robust", "--samples", "abc"], "mrdamper robust: argument --samples"),
+    (["verify", "--bogus"], "error: mrdamper verify: unrecognized arguments: --bogus (see mrdamper verify --help)"),
+    (["--bogus"], "error: mrdamper: unrecognized arguments: --bogus (see mrdamper --help)")])
 def test_a_usage_error_is_one_error_line_and_exit_2(capsys: pytest.CaptureFixture[str], argv: list[str],
                                                      says: str) -> None:
     assert main(argv) == 2

@@ -32,7 +32,10 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--json", action="store_true", help="print robustness.json on stdout")
 
 
-def _line(r: dict[str, Any]) -> str:
+SPREAD_HEAD = "value: median [5 %, 95 %]"
+
+
+def _line(r: dict[str, Any], spread_width: int) -> str:
     lo, hi = r["interval"]
     target = "" if r["target"] is None else f"{r['target']:.4g} {r['target_status']}"
     from mrdamper.export.robust_report import describe_driver  # noqa: PLC0415 - after the study
@@ -42,10 +45,7 @@ def _line(r: dict[str, Any]) -> str:
     apart = (f"; own criterion alone P {own['p_pass']:.4f}" if own is not None and own["passes"] != r["passes"]
              else "")
     return (f"{r['id']:<16} {r['nominal']['status']:<12} {r['p_pass']:8.4f} [{lo:.4f}, {hi:.4f}]  "
-            f"{target:<16} {_spread(r):<{SPREAD_WIDTH}} {drives}{apart}")
-
-
-SPREAD_WIDTH = 32
+            f"{target:<16} {_spread(r):<{spread_width}} {drives}{apart}")
 
 
 def _spread(r: dict[str, Any]) -> str:
@@ -118,10 +118,11 @@ def _run(args: argparse.Namespace) -> int:
     if args.json:
         print(render_json(data), end="")
         return 1 if failed else 0
+    width = max(len(SPREAD_HEAD), *(len(_spread(row)) for row in data["requirements"]))  # the drivers aligned
     print(f"{'requirement':<16} {'nominal':<12} {'P(PASS)':>8} {'95 % Wilson':<17} {'target':<16} "
-          f"{'value: median [5 %, 95 %]':<{SPREAD_WIDTH}} driver")
+          f"{SPREAD_HEAD:<{width}} driver")
     for row in data["requirements"]:
-        print(_line(row))
+        print(_line(row, width))
     print(f"{_plan_words(data['plan'])} of {len(data['requirements'])} requirements on {result.where} in "
           f"{result.seconds:.1f} s; reports in {args.out}")
     for row in failed:

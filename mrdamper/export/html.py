@@ -64,8 +64,8 @@ def render_html(data: dict[str, Any], diagrams: list[str] | None = None, site: s
          f"{s['not_verified']} not verified.</p>"),
         (f'<p>Browse the <a href="{escape(site)}">traceability site</a>: a page per requirement, block and '
          "case, and every diagram with linked boxes.</p>") if site else "",
-        (f'<p>The <a href="{escape(study)}">robustness study</a> of this design: the probability that each '
-         "requirement holds under its tolerances.</p>") if study else "",
+        *([f'<p>The <a href="{escape(study)}">robustness study</a> of this design: the probability that each '
+           "requirement holds under its tolerances.</p>"] if study else []),
         "<h2>Requirement tree</h2>", _tree(rows),
         "<h2>Matrix</h2>",
         ("<table><tr><th>id</th><th>name</th><th>level</th><th>status</th><th>value</th><th>criterion</th>"

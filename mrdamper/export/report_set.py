@@ -18,6 +18,7 @@ from mrdamper.export.formats import write_diagrams
 from mrdamper.export.html import render_html
 from mrdamper.export.junit import render_junit
 from mrdamper.export.site.build import SITE_FOLDER, write_site
+from mrdamper.export.site.links import STUDY_PAGE
 from mrdamper.sysml import criteria
 from mrdamper.sysml.elements import Requirement
 from mrdamper.verify.run import EVIDENCE_FOLDER, VerificationRun, evidence_nodes, evidence_path
@@ -72,10 +73,10 @@ def write_all(run: VerificationRun, out: Path, baseline: dict[str, Any] | None =
 
 
 def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | None = None, *,
-               study: str | None = None) -> dict:
+               study: bool = False) -> dict:
     """The files of :func:`write_all` into ``staging``, a folder being written (another report
-    set's, as the robustness study's, may hold them too, ``study`` naming its page relative to the
-    folder: the matrix and the site then link it); the traceability data."""
+    set's, as the robustness study's, may hold them too: with ``study`` its page,
+    ``site.links.STUDY_PAGE``, which the matrix and the site then link); the traceability data."""
     data = traceability.matrix(run.project.name, run.project.variant, run.verdicts)
     renders = None if run.cache_folder is None else run.cache_folder / RENDER_FOLDER
     with render.kept_in(renders):
@@ -90,10 +91,10 @@ def write_into(run: VerificationRun, staging: Path, baseline: dict[str, Any] | N
                                   evaluation=run.evaluation)
         links = sorted(str(p.relative_to(staging)) for p in diagrams)
         page = render_html(data, diagrams=links, site=f"{SITE_FOLDER}/index.html", coverage=run.project.coverage,
-                           study=study)
+                           study=STUDY_PAGE if study else None)
         atomic.write_text(staging / "traceability.html", page)
         atomic.write_text(staging / "junit.xml", render_junit(data))
-        write_site(run, data, staging, baseline, study=study is not None)
+        write_site(run, data, staging, baseline, study=study)
     return data
 
 

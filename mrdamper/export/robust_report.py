@@ -22,13 +22,14 @@ from typing import Any
 from mrdamper.atomic import ReportFolder, atomic_folder, write_bytes, write_text
 from mrdamper.export import report_set
 from mrdamper.export.html import COLOURS
+from mrdamper.export.site.links import STUDY_PAGE
 from mrdamper.export.traceability import criterion_label, format_number
 from mrdamper.verify.run import VerificationRun
 
 HISTOGRAM_FOLDER = "histograms"
 MAIN_FILE = "robustness.json"  # what marks a folder as an earlier study's reports
 #: The robustness files of a study's report folder, at its top level.
-STUDY_FILES = frozenset({MAIN_FILE, "robustness.csv", "robustness.html", HISTOGRAM_FOLDER})
+STUDY_FILES = frozenset({MAIN_FILE, "robustness.csv", STUDY_PAGE, HISTOGRAM_FOLDER})
 #: A study's report folder: what :func:`write_report` writes at its top level (the nominal
 #: verification's report set as well, when it is given).
 REPORT_FOLDER = ReportFolder(MAIN_FILE, STUDY_FILES | report_set.REPORT_FOLDER.names)
@@ -301,10 +302,10 @@ def write_report(data: dict[str, Any], out: Path, nominal: VerificationRun | Non
     written: list[Path] = []
     with atomic_folder(out, REPORT_FOLDER) as staging:
         if nominal is not None:
-            report_set.write_into(nominal, staging, study="robustness.html")
+            report_set.write_into(nominal, staging, study=True)
             written += sorted(p.relative_to(staging) for p in staging.rglob("*") if p.is_file())
         for name, text in ((MAIN_FILE, render_json(data)), ("robustness.csv", render_csv(data)),
-                           ("robustness.html", render_html(data, verification=nominal is not None))):
+                           (STUDY_PAGE, render_html(data, verification=nominal is not None))):
             write_text(staging / name, text)
             written.append(Path(name))
         for r in data["requirements"]:

@@ -122,9 +122,11 @@ def histogram(values: np.ndarray, bins: int = 30) -> dict[str, list[float]] | No
 
 
 def varies(output: np.ndarray) -> bool:
-    """Whether an output takes more than one value, so that a sensitivity exists (no NaN; +/-inf
-    are values: +inf and -inf differ, an output all at +inf does not vary)."""
-    return bool(output.size > 1 and np.any(output != output.flat[0]))  # no inf - inf
+    """Whether an output takes more than one value, so that a sensitivity exists (NaN left out;
+    +/-inf are values: +inf and -inf differ, an output all at +inf does not vary)."""
+    values = np.asarray(output, float).ravel()
+    values = values[~np.isnan(values)]
+    return bool(values.size > 1 and np.any(values != values[0]))  # compared, not subtracted: no inf - inf
 
 
 def rank_correlations(inputs: np.ndarray, output: np.ndarray) -> list[float]:

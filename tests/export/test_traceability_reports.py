@@ -47,6 +47,16 @@ def test_the_html_page_parses_and_holds_every_requirement_id(springmass: Path):
     assert parser.open == []
 
 
+def test_a_link_to_a_robustness_study_is_the_only_difference_it_makes(springmass: Path):
+    # verify's page (no study) stays what it was: a study's paragraph leaves no trace when absent
+    data = _data(springmass)
+    alone = render_html(data, site="site/index.html")
+    linked = render_html(data, site="site/index.html", study="robustness.html")
+    paragraph = linked.split('<p>The <a href="robustness.html">', 1)[1].split("</p>", 1)[0]
+    assert "\n\n" not in alone and "robustness" not in alone
+    assert linked.replace(f'<p>The <a href="robustness.html">{paragraph}</p>\n', "") == alone
+
+
 def test_the_junit_xml_validates_and_has_one_testcase_per_requirement(springmass: Path):
     data = _data(springmass)
     xml = render_junit(data)

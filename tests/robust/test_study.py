@@ -288,8 +288,8 @@ def test_an_out_folder_of_other_files_is_refused_before_the_study(linear_project
     for name in verified:  # the same bytes, but for the links to the study in the matrix and the site's navigation
         written, alone = (tmp_path / "fresh" / name).read_bytes(), (tmp_path / "verified" / name).read_bytes()
         if name == Path("traceability.html"):
-            assert study_link.encode() in written
-            written = written.replace(study_link.encode(), b"")
+            assert study_link.encode() + b"\n" in written
+            written = written.replace(study_link.encode() + b"\n", b"")
         elif name.parts[0] == "site" and name.suffix == ".html":
             assert written.count(nav_link.encode()) == 1, name
             written = written.replace(nav_link.encode(), b"")

@@ -86,7 +86,7 @@ def test_a_margin_infinite_in_every_sample_says_so_and_warns_nothing(linear_proj
     _edit(model, 'return {"force": 3.0 * x + 5.0}', 'return {"force": float("inf")}')  # never settles, say
     write_study(linear_project, X_AND_K.replace("300", "20"))
     with warnings.catch_warnings():
-        warnings.simplefilter("error")  # numpy's inf - inf warning used to reach the terminal
+        warnings.simplefilter("error", RuntimeWarning)  # numpy's inf - inf warning used to reach the terminal
         line = _row(summary.build(run_study(linear_project, scheduler="serial")), "REQ-L-001")
     assert line["sensitivity"]["strongest"] is None
     assert line["sensitivity"]["why"] == "the margin is -inf in every sample"

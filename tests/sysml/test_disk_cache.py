@@ -194,6 +194,7 @@ def test_every_library_the_physics_imports_enters_the_code_digest() -> None:
     # a cached result is only as current as the libraries that computed it: each third-party package
     # that the solvers or the model import (at the top or inside a function) must be in DEPENDENCIES
     import ast  # noqa: PLC0415
+    import re  # noqa: PLC0415
     import sys  # noqa: PLC0415
     from importlib import metadata  # noqa: PLC0415
 
@@ -205,9 +206,12 @@ def test_every_library_the_physics_imports_enters_the_code_digest() -> None:
                 imported.update(alias.name.split(".")[0] for alias in node.names)
             elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
                 imported.add(node.module.split(".")[0])
+    def normal(name: str) -> str:  # PEP 503: scikit_fem, Scikit.FEM and scikit-fem are one
+        return re.sub(r"[-_.]+", "-", name).lower()
+
     distributions = metadata.packages_distributions()
-    third_party = {dist.lower() for name in imported - set(sys.stdlib_module_names) - {"mrdamper", "model"}
+    third_party = {normal(dist) for name in imported - set(sys.stdlib_module_names) - {"mrdamper", "model"}
                    for dist in distributions.get(name, [name])}
     third_party.discard("pyyaml")  # the model reads its study with it; the values it reads are in the keys
     assert {"numpy", "scipy", "numba", "scikit-fem"} <= third_party  # the scan sees the solvers' imports
-    assert third_party <= {name.lower() for name in disk_cache.DEPENDENCIES}
+    assert third_party <= {normal(name) for name in disk_cache.DEPENDENCIES}

@@ -1,7 +1,8 @@
 """Where every page of the site is and which page shows a model element.
 
 All pages sit in one folder, so a link is a file name (``requirement-REQ-SYS-001.html``)
-with an optional anchor for a value or port shown on its owner's page. File names are
+with an optional anchor for a value or port shown on its owner's page; the one link out of the
+folder is to a robustness study's page beside it (:data:`ROBUSTNESS`), when a study wrote the set. File names are
 made of the id with anything but letters, digits, ``.``, ``_`` and ``-`` replaced.
 """
 
@@ -16,7 +17,8 @@ ELEMENTS = "elements.html"
 DIAGRAMS = "diagrams.html"
 COVERAGE = "coverage.html"
 REPRODUCTION = "reproduction.html"
-ROBUSTNESS = "../robustness.html"  # beside the site, when a robustness study wrote the set
+STUDY_PAGE = "robustness.html"  # a robustness study's page, at the top of its report folder
+ROBUSTNESS = f"../{STUDY_PAGE}"  # the same, from the site's folder
 EVIDENCE = "evidence"
 FIGURES = "figures"
 
