@@ -2,8 +2,9 @@
 
 All pages sit in one folder, so a link is a file name (``requirement-REQ-SYS-001.html``)
 with an optional anchor for a value or port shown on its owner's page; the one link out of the
-folder is to a robustness study's page beside it (:data:`ROBUSTNESS`), when a study wrote the set. File names are
-made of the id with anything but letters, digits, ``.``, ``_`` and ``-`` replaced.
+folder is to a robustness study's page beside it (:data:`ROBUSTNESS`), when a study wrote the
+set. File names are made of the id with anything but letters, digits, ``.``, ``_`` and ``-``
+replaced.
 """
 
 from __future__ import annotations
