@@ -17,7 +17,7 @@ import numpy as np
 from scipy import special, stats
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers._checks import finite, non_negative, positive
+from mrdamper.solvers.checks import finite, non_negative, positive
 
 KINDS: tuple[str, ...] = ("normal", "uniform", "lognormal", "truncated-normal", "coil-heating")
 
@@ -225,8 +225,9 @@ class CoilHeating:
     def std(self) -> float:
         """Standard deviation of I over the uniform rise, in the unit of ``nominal`` (0 for a fixed
         rise): Var[1 / (1 + r v)] = 1 / (1 + r) - (log1p(r) / r)^2, or for r < 0.01, where that
-        difference would lose the digits of a narrow band, 16-point Gauss-Legendre quadrature of the
-        centred g = -r v / (1 + r v) (1 / (1 + r v) - 1, exact to rounding there)."""
+        difference would lose the digits of a narrow band, r times 16-point Gauss-Legendre quadrature of
+        the centred h = -v / (1 + r v) ((1 / (1 + r v) - 1) / r, exact to rounding there; dividing out r
+        keeps its square from underflowing for r < 1e-154)."""
         coldest, r = self._spread()
         if r == 0.0:
             return 0.0
@@ -234,8 +235,8 @@ class CoilHeating:
             return coldest * math.sqrt(max(0.0, 1.0 / (1.0 + r) - (math.log1p(r) / r) ** 2))
         nodes, weights = np.polynomial.legendre.leggauss(16)
         v, w = 0.5 * (nodes + 1.0), 0.5 * weights
-        g = -r * v / (1.0 + r * v)
-        return coldest * math.sqrt(float(np.sum(w * (g - np.sum(w * g)) ** 2)))
+        h = -v / (1.0 + r * v)
+        return coldest * r * math.sqrt(float(np.sum(w * (h - np.sum(w * h)) ** 2)))
 
     def parameters(self) -> dict[str, float]:
         """``nominal`` (its unit), ``coefficient_per_K`` (1/K) and the rise bounds in K."""

@@ -27,7 +27,7 @@ import numpy as np
 from scipy import stats
 
 from mrdamper.errors import ParameterError, UsageError
-from mrdamper.solvers._checks import count, in_range
+from mrdamper.solvers.checks import count, in_range
 
 #: Two-sided 95 % normal quantile, Phi^-1(0.975).
 Z95 = float(stats.norm.ppf(0.975))

@@ -34,7 +34,7 @@ from scipy.stats import qmc
 from mrdamper.errors import ParameterError
 from mrdamper.robust.distributions import Distribution
 from mrdamper.robust.estimators import salib
-from mrdamper.solvers._checks import choice, count
+from mrdamper.solvers.checks import choice, count
 
 PLANS: tuple[str, ...] = ("monte-carlo", "latin-hypercube", "sobol")
 #: The unit sample is kept this far inside (0, 1), so no inverse CDF returns an infinity.

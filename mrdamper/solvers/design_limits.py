@@ -10,7 +10,7 @@ from dataclasses import dataclass
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, valve
-from mrdamper.solvers._checks import positive
+from mrdamper.solvers.checks import positive
 from mrdamper.solvers.geometry import MM
 
 MAX_GAP_FLUX_DENSITY_T = 1.5  # B_max of (4.34); the linear circuit, MRF-132DG near saturation

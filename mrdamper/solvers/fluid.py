@@ -20,7 +20,7 @@ from typing import Protocol, runtime_checkable
 from scipy.optimize import brentq
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers._checks import positive
+from mrdamper.solvers.checks import positive
 
 MU0 = 4e-7 * math.pi  # H/m, permeability of vacuum
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from types import MappingProxyType
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers._checks import positive
+from mrdamper.solvers.checks import positive
 
 MM = 1e-3
 

@@ -33,7 +33,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from mrdamper.errors import ParameterError, SolverError
-from mrdamper.solvers._checks import positive
+from mrdamper.solvers.checks import positive
 from mrdamper.solvers.car import THESIS_CAR, QuarterCarParams
 
 if TYPE_CHECKING:

@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from scipy.optimize import brentq
 
 from mrdamper.errors import ParameterError, SolverError
-from mrdamper.solvers._checks import finite
+from mrdamper.solvers.checks import finite
 from mrdamper.solvers.geometry import DamperGeometry
 from mrdamper.solvers.magnetic_materials import (  # re-exported: the circuit's materials
     FLUID_RELATIVE_PERMEABILITY,

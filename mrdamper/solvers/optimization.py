@@ -49,7 +49,7 @@ import numpy as np
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import spring, valve
-from mrdamper.solvers._checks import positive
+from mrdamper.solvers.checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 from mrdamper.solvers.design_limits import DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
 from mrdamper.solvers.fluid import FluidModel

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from mrdamper.solvers import integrators
-from mrdamper.solvers._checks import count, non_negative, positive
+from mrdamper.solvers.checks import count, non_negative, positive
 from mrdamper.solvers.dampers import Damper
 
 

@@ -43,7 +43,7 @@ import numpy as np
 
 from mrdamper.errors import ParameterError, SolverError
 from mrdamper.solvers import optimization, valve
-from mrdamper.solvers._checks import count, in_range, non_negative, positive
+from mrdamper.solvers.checks import count, in_range, non_negative, positive
 from mrdamper.solvers.calibration import default_calibration
 from mrdamper.solvers.design_limits import DEFAULT_LIMITS, DesignLimits
 from mrdamper.solvers.fluid import CarlsonFluid

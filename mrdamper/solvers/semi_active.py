@@ -46,7 +46,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import _checks, dampers
+from mrdamper.solvers import checks, dampers
 from mrdamper.solvers import integrators as _k
 from mrdamper.solvers.car import transmissibility_crossover_hz
 from mrdamper.solvers.closed_loop_kernel import actuator_vector, open_loop_vector
@@ -146,7 +146,7 @@ class MrActuator:
 
     def __post_init__(self) -> None:
         for name in ("max_current_a", "volts_per_amp"):  # the kernel divides by volts_per_amp
-            _checks.positive(name, getattr(self, name))
+            checks.positive(name, getattr(self, name))
 
     def off_force(self, state: np.ndarray) -> float:
         """Damper force (N) at u = 0 in ``state``: the passive part, (2.14) with u = 0."""

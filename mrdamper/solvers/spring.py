@@ -8,7 +8,7 @@ from __future__ import annotations
 import math
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers._checks import non_negative, positive
+from mrdamper.solvers.checks import non_negative, positive
 
 INCH_M = 0.0254
 

@@ -20,7 +20,7 @@ from scipy import optimize
 
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic
-from mrdamper.solvers._checks import in_range, positive
+from mrdamper.solvers.checks import in_range, positive
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.geometry import DamperGeometry
 

@@ -123,12 +123,27 @@ def _key_hint(key: str, schema: type[BaseModel] | None) -> str:
     return did_you_mean(key, known)
 
 
+def _where(loc: tuple[str | int, ...]) -> str:
+    """A schema location as the messages write it: keys joined by dots (``plan.samples``,
+    ``correlations.0.rho``), but a key that holds dots itself, a model value's path, set off by
+    colons (``inputs: MRDamper.Fluid.viscosity: sigma``), as the loaders' own messages write it."""
+    text = ""
+    for part in map(str, loc):
+        if "." in part:
+            text += f": {part}:" if text else f"{part}:"
+        elif text.endswith(":"):
+            text += f" {part}"
+        else:
+            text += f".{part}" if text else part
+    return text.rstrip(":") or "document"
+
+
 def _validation_errors(err: ValidationError, path: Path, lines: LineIndex,
                        schema: type[BaseModel] | None = None) -> list[MrdamperError]:
     found: list[MrdamperError] = []
     for error in err.errors():
         loc = tuple(error["loc"])
-        where = ".".join(str(p) for p in loc) or "document"
+        where = _where(loc)
         message = error["msg"].removeprefix("Value error, ")
         if error["type"] == "extra_forbidden":
             message = f"unknown key {loc[-1]!r}{_key_hint(str(loc[-1]), schema)}"

@@ -73,6 +73,13 @@ def test_coil_heating_keeps_its_mean_and_spread_on_a_narrow_rise_band(low: float
     assert law.mean() < 2.0
 
 
+def test_coil_heating_spread_does_not_underflow_on_a_vanishing_rise_band() -> None:
+    # r = alpha dT / (1 + alpha lo) = 3.93e-163: r^2 underflows to 0, the spread must not; for
+    # r -> 0 the current is I_nom (1 - r v) with v uniform, so sigma -> I_nom r / sqrt(12)
+    law = dist.CoilHeating(2.0, 0.00393, 0.0, 1e-160)
+    assert law.std() == pytest.approx(2.0 * 0.00393e-160 / math.sqrt(12.0), rel=1e-12, abs=0.0)
+
+
 @pytest.mark.parametrize("method", sampling.PLANS)
 def test_every_plan_gives_points_inside_the_open_cube(method: str) -> None:
     design = sampling.unit_design(method, 160, 3, seed=2)

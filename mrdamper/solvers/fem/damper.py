@@ -13,7 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import _checks, valve
+from mrdamper.solvers import checks, valve
 from mrdamper.solvers.calibration import default_calibration
 from mrdamper.solvers.fem.layouts import solve_layout
 from mrdamper.solvers.fem.magnetostatics import FieldSolution
@@ -103,9 +103,9 @@ def solve_axisymmetric(
                         :func:`~mrdamper.solvers.fem.magnetostatics.solve_magnetostatics`),
                         to the same tolerance; unused otherwise
     """
-    current_a = _checks.in_range("current_a", current_a, 0.0, MAX_CURRENT_A, "A")
-    velocity_m_per_s = _checks.finite("velocity_m_per_s", velocity_m_per_s)
-    if _checks.count("refinement", refinement) > MAX_REFINEMENT:
+    current_a = checks.in_range("current_a", current_a, 0.0, MAX_CURRENT_A, "A")
+    velocity_m_per_s = checks.finite("velocity_m_per_s", velocity_m_per_s)
+    if checks.count("refinement", refinement) > MAX_REFINEMENT:
         raise ParameterError(f"must be at most {MAX_REFINEMENT}, got {refinement!r}", element="refinement")
     layout = damper_layout(geometry, cells_across_gap=cells_across_gap, far_field_factor=far_field_factor)
     steel = FrohlichKennellySteel() if steel is None else steel

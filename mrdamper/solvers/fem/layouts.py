@@ -16,7 +16,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import _checks
+from mrdamper.solvers import checks
 from mrdamper.solvers.fem.magnetostatics import (
     FieldSolution,
     discretisation,
@@ -52,7 +52,7 @@ def rectangular_layout(
     """A layout whose wanted cell size at each break is the shorter neighbouring segment over
     ``cells_per_segment`` (cells grow away from it, capped at a third of the larger extent).
     ``r_names``/``z_names`` name each segment's length in error messages."""
-    cells = _checks.count("cells_per_segment", cells_per_segment)
+    cells = checks.count("cells_per_segment", cells_per_segment)
     if cells < 1:
         raise ParameterError("must be at least 1", element="cells_per_segment")
     r, z = tuple(float(x) for x in r_breaks_m), tuple(float(x) for x in z_breaks_m)
@@ -88,7 +88,7 @@ def solve_layout(
     stepped with while it contracts the residual (:func:`solve_magnetostatics`); any other
     start is not used."""
     mesh = build_mesh(layout, refinement)
-    density = {name: _checks.finite(name, turns) / region_area(layout, name) for name, turns in ampere_turns.items()}
+    density = {name: checks.finite(name, turns) / region_area(layout, name) for name, turns in ampere_turns.items()}
     initial, factor = None, None
     if start is not None and same_topology(start.region_mesh, mesh):
         initial, factor = start.potential, start.factor
@@ -109,9 +109,9 @@ def same_topology(a: RegionMesh, b: RegionMesh) -> bool:
 
 def solenoid_layout(inner_radius_m: float, outer_radius_m: float, length_m: float, box_m: float) -> Layout:
     """A coil shell a < r < b, |z| < l/2 (region ``coil``) in ``air`` up to r = box, |z| = box."""
-    a = _checks.positive("inner_radius_m", inner_radius_m)
-    b, half = _checks.positive("outer_radius_m", outer_radius_m), _checks.positive("length_m", length_m) / 2.0
-    box = _checks.positive("box_m", box_m)
+    a = checks.positive("inner_radius_m", inner_radius_m)
+    b, half = checks.positive("outer_radius_m", outer_radius_m), checks.positive("length_m", length_m) / 2.0
+    box = checks.positive("box_m", box_m)
     return rectangular_layout(
         (0.0, a, b, box), (-box, -half, half, box),
         (("air",) * 3, ("air", "coil", "air"), ("air",) * 3),
@@ -124,11 +124,11 @@ def pot_core_layout(post_radius_m: float, window_width_m: float, leg_width_m: fl
     """A C-section (pot) core: centre post r < a cut by an air ``gap`` |z| < g/2, a coil window
     (region ``coil``) of width w and height h, an outer leg and two yokes (regions ``post``,
     ``leg``, ``yoke``), in ``air`` up to ``margin`` beyond the core."""
-    a, w = _checks.positive("post_radius_m", post_radius_m), _checks.positive("window_width_m", window_width_m)
-    leg, h = _checks.positive("leg_width_m", leg_width_m), _checks.positive("window_height_m", window_height_m)
-    y, g = _checks.positive("yoke_thickness_m", yoke_thickness_m), _checks.positive("gap_m", gap_m)
-    margin = _checks.positive("margin_m", margin_m)
-    _checks.exceeds("window_height_m", h, "gap_m", g)
+    a, w = checks.positive("post_radius_m", post_radius_m), checks.positive("window_width_m", window_width_m)
+    leg, h = checks.positive("leg_width_m", leg_width_m), checks.positive("window_height_m", window_height_m)
+    y, g = checks.positive("yoke_thickness_m", yoke_thickness_m), checks.positive("gap_m", gap_m)
+    margin = checks.positive("margin_m", margin_m)
+    checks.exceeds("window_height_m", h, "gap_m", g)
     top = h / 2.0 + y
     z = (-top - margin, -top, -h / 2.0, -g / 2.0, g / 2.0, h / 2.0, top, top + margin)
     return rectangular_layout(
@@ -148,9 +148,9 @@ def coaxial_layout(core_radius_m: float, coil_outer_radius_m: float, return_radi
     """The cut through an infinitely long solenoid: ``core`` r < a, ``coil`` a < r < b, a
     ``return`` region b < r < c that carries the flux back (A = 0 at r = c); solve with
     ``open_sides=("bottom", "top")`` so that nothing depends on z."""
-    a, b = (_checks.positive("core_radius_m", core_radius_m),
-            _checks.positive("coil_outer_radius_m", coil_outer_radius_m))
-    c, h = _checks.positive("return_radius_m", return_radius_m), _checks.positive("height_m", height_m)
+    a, b = (checks.positive("core_radius_m", core_radius_m),
+            checks.positive("coil_outer_radius_m", coil_outer_radius_m))
+    c, h = checks.positive("return_radius_m", return_radius_m), checks.positive("height_m", height_m)
     return rectangular_layout(
         (0.0, a, b, c), (0.0, h), (("core",), ("coil",), ("return",)),
         r_names=("core_radius_m", "coil_outer_radius_m", "return_radius_m"), z_names=("height_m",),

@@ -52,7 +52,7 @@ from scipy.sparse import csc_matrix
 from scipy.sparse.linalg import SuperLU, splu
 
 from mrdamper.errors import ParameterError, SolverError
-from mrdamper.solvers import _checks
+from mrdamper.solvers import checks
 from mrdamper.solvers.fem.materials import Reluctivity
 from mrdamper.solvers.fem.mesh import RegionMesh
 from mrdamper.solvers.fem.probes import probes_of
@@ -297,7 +297,7 @@ def _check_regions(
 def _dirichlet_dofs(basis: skfem.CellBasis, open_sides: tuple[str, ...]) -> np.ndarray:
     """Degrees of freedom with A = 0: the axis and every side not in ``open_sides``."""
     for side in open_sides:
-        _checks.choice("open_sides", side, SIDES)
+        checks.choice("open_sides", side, SIDES)
     p = basis.mesh.p
     (r0, r1), (z0, z1) = (p[0].min(), p[0].max()), (p[1].min(), p[1].max())
     tol = 1e-9 * max(r1 - r0, z1 - z0)
@@ -403,8 +403,8 @@ def solve_magnetostatics(
     iteration stops, whichever steps it took.
     """
     materials, element_current = _check_regions(region_mesh, reluctivity, current_density_a_per_m2)
-    _checks.in_range("tolerance", tolerance, 1e-14, 1e-2)
-    _checks.count("max_iterations", max_iterations)
+    checks.in_range("tolerance", tolerance, 1e-14, 1e-2)
+    checks.count("max_iterations", max_iterations)
     disc = discretisation(region_mesh)
     basis = disc.basis
     newton = _Newton(disc, materials, region_mesh.element_region, element_current, tuple(open_sides))

@@ -26,7 +26,7 @@ import numpy as np
 import skfem
 
 from mrdamper.errors import ParameterError
-from mrdamper.solvers import _checks
+from mrdamper.solvers import checks
 from mrdamper.solvers.geometry import DamperGeometry
 
 #: Cells across the MR-fluid gap at refinement 0 (quadratic elements).
@@ -221,7 +221,7 @@ _MESHES_LOCK = threading.Lock()
 def build_mesh(layout: Layout, refinement: int = 0) -> RegionMesh:
     """The graded tensor mesh of a layout after ``refinement`` uniform refinements (the same
     object for an equal layout while it is among the :data:`CACHED_MESHES` kept)."""
-    if _checks.count("refinement", refinement) > MAX_REFINEMENT:
+    if checks.count("refinement", refinement) > MAX_REFINEMENT:
         raise ParameterError(f"must be at most {MAX_REFINEMENT}, got {refinement!r}", element="refinement")
     key = (layout, refinement)
     with _MESHES_LOCK:
@@ -273,9 +273,9 @@ def damper_layout(
     """
     if not isinstance(geometry, DamperGeometry):
         raise ParameterError(f"must be a DamperGeometry, got {type(geometry).__name__}", element="geometry")
-    if _checks.count("cells_across_gap", cells_across_gap) < 2:
+    if checks.count("cells_across_gap", cells_across_gap) < 2:
         raise ParameterError(f"must be at least 2, got {cells_across_gap!r}", element="cells_across_gap")
-    _checks.in_range("far_field_factor", far_field_factor, 0.5, 20.0)
+    checks.in_range("far_field_factor", far_field_factor, 0.5, 20.0)
     rc, rp, g, t = geometry.core_radius_m, geometry.piston_radius_m, geometry.gap_m, geometry.cylinder_thickness_m
     half_coil, pole = geometry.coil_width_m / 2.0, geometry.pole_length_m
     outer = rp + g + t

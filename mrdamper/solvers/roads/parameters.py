@@ -7,7 +7,7 @@ from typing import Any
 
 from mrdamper.errors import ParameterError
 
-from mrdamper.solvers._checks import choice, count, non_negative, positive
+from mrdamper.solvers.checks import choice, count, non_negative, positive
 
 from .base import JUMP_TREATMENTS
 

@@ -9,7 +9,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from mrdamper.solvers._checks import exceeds, positive
+from mrdamper.solvers.checks import exceeds, positive
 
 from .base import times
 from .parameters import (
