@@ -20,7 +20,6 @@ analyses:
     verifies: [REQ-SYS-010, REQ-SYS-011, REQ-SYS-023, REQ-DMP-003, REQ-DMP-004]
   - id: AN-OL-ISO-PASSIVE
     name: passive suspension on the ISO 8608 class C road
-    constants: {duration: 20 s}
     bindings: {road: Road.Iso8608, damper: DamperModel.Passive}
     verifies: [REQ-SYS-012]
   - id: AN-OL-STEP

@@ -67,14 +67,25 @@ def quarter_car(sprung_mass: float, unsprung_mass: float, spring_stiffness: floa
                             tire_damping_ns_per_m=tire_damping, suspension_damping_ns_per_m=suspension_damping)
 
 
-def _pid_design(force_limit: float, settling_limit: float, damper: dict[str, float | str],
-                **car: float) -> dict[str, float]:
+def _design_plant(damper: dict[str, float | str], car: dict[str, float]) -> linearize.LinearPlant:
+    """The reduced linearization of the Bouc-Wen quarter car the PID is designed on (SI)."""
     numbers = quarter_car(**car)
-    plant = linearize.reduced(linearize.linearize_bouc_wen(numbers, semi_active.bouc_wen_numbers(make_damper(damper))))
-    design = pid.design_pid(plant, force_limit_n=force_limit, settling_limit_s=settling_limit)
+    return linearize.reduced(linearize.linearize_bouc_wen(numbers, semi_active.bouc_wen_numbers(make_damper(damper))))
+
+
+def _pid_design(force_limit: float, settling_limit: float, step_height: float, damper: dict[str, float | str],
+                **car: float) -> dict[str, float]:
+    design = pid.design_pid(_design_plant(damper, car), step_m=step_height, force_limit_n=force_limit,
+                            settling_limit_s=settling_limit, spring_stiffness_n_per_m=car["spring_stiffness"])
     return {"kp": design.gains.kp, "ki": design.gains.ki, "kd": design.gains.kd,
             "max_real_pole": max(p.real for p in design.closed_loop_poles),
             "phase_margin": design.phase_margin_deg}
+
+
+def _pid_stability(kp: float, ki: float, kd: float, lag: float, damper: dict[str, float | str],
+                   **car: float) -> dict[str, float]:
+    poles = pid.lagged_loop_poles(_design_plant(damper, car), pid.PidGains(kp, ki, kd), lag)
+    return {"max_real_pole": float(poles.real.max())}
 
 
 def _closed_loop_case(damper: dict[str, float | str], kp: float, ki: float, kd: float, max_force: float,
@@ -253,11 +264,18 @@ def constraints() -> list[ConstraintBlock]:
     (thesis chapters 5-6)."""
     return [
         constraint("PidDesign", _pid_design, name="PID design on the linearized plant",
-                   inputs={"force_limit": "N", "settling_limit": "s", "damper": block_input("damper"),
-                           **CAR_INPUTS},
+                   inputs={"force_limit": "N", "settling_limit": "s", "step_height": "m",
+                           "damper": block_input("damper"), **CAR_INPUTS},
                    outputs={"kp": "N/m", "ki": "N/(m*s)", "kd": "N*s/m", "max_real_pole": "1/s",
                             "phase_margin": "deg"},
-                   equation="u = Kp e + Ki int e + Kd de/dt (5.1); closed loop (5.13)-(5.15)"),
+                   equation="u = Kp e + Ki int e + Kd de/dt (5.1); closed loop (5.13)-(5.15), every pole's "
+                            "real part <= -0.1 1/s by construction"),
+        constraint("PidStability", _pid_stability, name="PID loop with the damper's response time",
+                   inputs={"kp": "N/m", "ki": "N/(m*s)", "kd": "N*s/m", "lag": "s", "damper": block_input("damper"),
+                           **CAR_INPUTS},
+                   outputs={"max_real_pole": "1/s"},
+                   equation="(5.13) with F' = (Uc - F) / lag between the PID and the force: poles of the "
+                            "linearized suspension, the gains as designed"),
         constraint("SkyhookBand", _skyhook_band, name="Band of the band-limited skyhook",
                    inputs={"sprung_mass": "kg", "spring_stiffness": "N/m"}, outputs={"corner": "Hz"},
                    equation="f_c = sqrt(2) f_body, f_body = sqrt(ks / ms) / 2 pi: the body transmissibility "
@@ -292,8 +310,13 @@ def usages() -> list[ConstraintUsage]:
     """The PID design in the Controller's parametric diagram, bound to the quarter car and the damper."""
     return [
         use("PAR-PID-DESIGN", "PidDesign", "Controller", name="PID gains",
-            constants={"settling_limit": "5 s"}, force_limit="PAR-FORCE-SAT-ON.force", damper=MR_DAMPER,
-            **CAR_BINDINGS),
+            constants={"settling_limit": "5 s"}, force_limit="PAR-FORCE-SAT-ON.force",
+            step_height="Road.Step.height", damper=MR_DAMPER, **CAR_BINDINGS),
+        use("PAR-PID-STABILITY", "PidStability", "Controller", name="PID loop stability",
+            doc="the designed gains on the linearized suspension with the damper's response time between "
+                "the PID and the force, which the design leaves out",
+            kp="PAR-PID-DESIGN.kp", ki="PAR-PID-DESIGN.ki", kd="PAR-PID-DESIGN.kd", lag="Controller.lag",
+            damper=MR_DAMPER, **CAR_BINDINGS),
         use("PAR-SKYHOOK-BAND", "SkyhookBand", "Controller", name="Skyhook band",
             doc="the low-pass corner of the band-limited skyhook: it damps the body where damping lowers "
                 "its transmissibility and asks for little above",

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from mrdamper.solvers import calibration, magnetic, optimization, valve
 from mrdamper.solvers.fluid import CarlsonFluid
+from mrdamper.solvers.magnetic_materials import FrohlichKennellySteel
 from mrdamper.solvers.geometry import DamperGeometry
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage
 
@@ -53,9 +54,11 @@ def _flux_densities(flux: float, saturation: float, **areas: float) -> dict[str,
             "steel_max": max(steel), "saturated_links": float(sum(b > saturation for b in steel))}
 
 
-def _yield_stress(flux_density: float, fluid_permeability: float, yield_scale: float) -> dict[str, float]:
+def _yield_stress(flux_density: float, fluid_permeability: float, yield_scale: float,
+                  volume_fraction: float) -> dict[str, float]:
     field = abs(flux_density) / (magnetic.MU0 * fluid_permeability)  # linear fluid, as (4.23)
-    return {"yield_stress": CarlsonFluid(yield_scale=yield_scale).yield_stress_pa(field)}  # (4.28)
+    fluid = CarlsonFluid(volume_fraction=volume_fraction, yield_scale=yield_scale)
+    return {"yield_stress": fluid.yield_stress_pa(field)}  # (4.28)
 
 
 def _flow(piston_radius: float, rod_radius: float, velocity: float) -> dict[str, float]:
@@ -90,8 +93,25 @@ def geometry_of(piston_radius: float, core_radius: float, pole_length: float, ga
                           coil_turns=turns, rod_radius_m=rod_radius)
 
 
+# the materials of the B-H circuit: the steel's Frohlich-Kennelly curve (initial mu_r, J_s) and the
+# fluid's iron volume fraction (Carlson's yield stress and B-H curve)
+MATERIAL_UNITS = {"steel_permeability": "", "steel_polarization": "T", "volume_fraction": ""}
+MATERIAL_BINDINGS = {"steel_permeability": "MRDamper.Electromagnet.Core.relative_permeability",
+                     "steel_polarization": "MRDamper.Electromagnet.Core.saturation_polarization",
+                     "volume_fraction": "MRDamper.Fluid.volume_fraction"}
+
+
+def materials_of(viscosity: float, yield_scale: float, steel_permeability: float, steel_polarization: float,
+                 volume_fraction: float) -> tuple[FrohlichKennellySteel, CarlsonFluid]:
+    """The steel (initial relative permeability, saturation polarization J_s in T) and the MR fluid
+    (viscosity in Pa s, yield scale, iron volume fraction) of the B-H circuit from the model's values."""
+    steel = FrohlichKennellySteel(initial_relative_permeability=steel_permeability,
+                                  saturation_polarization_t=steel_polarization)
+    return steel, CarlsonFluid(volume_fraction=volume_fraction, viscosity_pa_s=viscosity, yield_scale=yield_scale)
+
+
 # what the on-state force with saturation reads (PAR-FORCE-SAT-ON, and the designed damper's force law)
-SATURATED_FORCE_BINDINGS = {
+SATURATED_FORCE_BINDINGS = {**MATERIAL_BINDINGS,
     "turns": "MRDamper.Electromagnet.Coil.turns", "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
     "viscosity": "MRDamper.Fluid.viscosity", "yield_scale": "MRDamper.Fluid.yield_scale",
     "current": "MRDamper.Electromagnet.Coil.max_current", "velocity": "MRDamper.design_velocity",
@@ -103,21 +123,24 @@ MAGNETICS = ("reluctance", "fem")  # the B-H network (fast, default) or the axis
 def saturated_force(piston_radius: float, core_radius: float, pole_length: float, gap: float,
                      cylinder_thickness: float, coil_width: float, turns: float, rod_radius: float,
                      viscosity: float, yield_scale: float, current: float, velocity: float,
-                     saturation: float, magnetics: str) -> dict[str, float]:
+                     saturation: float, magnetics: str, steel_permeability: float, steel_polarization: float,
+                     volume_fraction: float) -> dict[str, float]:
     """Total force (N) at a current (A) and velocity (m/s), gap flux density and largest steel flux
     density (T), and the number of steel links above ``saturation`` (T), by the B-H network or
-    the FEM (``magnetics``); lengths in m, viscosity in Pa s."""
+    the FEM (``magnetics``), with the materials of :func:`materials_of`; lengths in m, viscosity
+    in Pa s."""
     geometry = geometry_of(piston_radius, core_radius, pole_length, gap, cylinder_thickness, coil_width, turns,
                            rod_radius)
-    fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
+    steel, fluid = materials_of(viscosity, yield_scale, steel_permeability, steel_polarization, volume_fraction)
     if magnetics == "fem":
         from mrdamper.solvers.fem import solve_axisymmetric  # noqa: PLC0415 - scikit-fem only when chosen
 
-        field = solve_axisymmetric(geometry, current, fluid=fluid, velocity_m_per_s=velocity, check_convergence=False)
+        field = solve_axisymmetric(geometry, current, steel=steel, fluid=fluid, velocity_m_per_s=velocity,
+                                   check_convergence=False)
         steel = field.steel_mean_flux_density_t.values()  # section means, as the network's links
         return {"force": field.force_on_n, "gap_flux_density": field.gap_flux_density_t,
                 "steel_max": field.steel_section_max_t, "saturated_links": float(sum(b > saturation for b in steel))}
-    result = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear")
+    result = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear", steel=steel)
     circuit = result.magnetic
     return {"force": result.total_n, "gap_flux_density": circuit.gap_flux_density_t,
             "steel_max": circuit.steel_max_flux_density_t,
@@ -126,12 +149,13 @@ def saturated_force(piston_radius: float, core_radius: float, pole_length: float
 
 
 def _envelope(piston_radius: float, core_radius: float, pole_length: float, gap: float,
-              cylinder_thickness: float, coil_width: float, turns: float, current: float) -> dict[str, float]:
+              cylinder_thickness: float, coil_width: float, turns: float, current: float,
+              fill_factor: float) -> dict[str, float]:
     geometry = geometry_of(piston_radius, core_radius, pole_length, gap, cylinder_thickness, coil_width, turns)
     margins = [min(getattr(geometry, name) - lo, hi - getattr(geometry, name))
                for name, (lo, hi) in optimization.DESIGN_ENVELOPE_M.items()]
     return {"min_margin": min(margins), "outer_diameter": optimization.outer_diameter(geometry),
-            "coil_current_density": optimization.coil_current_density(geometry, current)}
+            "coil_current_density": optimization.coil_current_density(geometry, current, fill_factor=fill_factor)}
 
 
 def _margin(capacity: float, demand: float) -> dict[str, float]:
@@ -162,7 +186,7 @@ def constraints() -> list[ConstraintBlock]:
                    outputs={"gap": "T", "steel_max": "T", "saturated_links": ""},
                    equation="B_i = phi / A_i  (4.25, read as phi / A)"),
         constraint("YieldStress", _yield_stress, name="MR fluid yield stress",
-                   inputs={"flux_density": "T", "fluid_permeability": "", "yield_scale": ""},
+                   inputs={"flux_density": "T", "fluid_permeability": "", "yield_scale": "", "volume_fraction": ""},
                    outputs={"yield_stress": "Pa"},
                    equation="tau_y = s 271700 phi^1.5239 tanh(6.33e-6 H)  (4.28, Carlson MRF-132DG fit)"),
         constraint("FlowRate", _flow, name="Piston area and flow rate",
@@ -183,12 +207,12 @@ def constraints() -> list[ConstraintBlock]:
         constraint("SaturatedDamperForce", saturated_force, name="Damper force with B-H saturation",
                    inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
                            "current": "A", "velocity": "m/s", "saturation": "T",
-                           "magnetics": text_input("magnetics", MAGNETICS)},
+                           "magnetics": text_input("magnetics", MAGNETICS), **MATERIAL_UNITS},
                    outputs={"force": "N", "gap_flux_density": "T", "steel_max": "T", "saturated_links": ""},
                    equation="(4.11)-(4.31) with steel and fluid on B-H curves: the reluctance network, or the "
                             "axisymmetric FEM (steel as section means)"),
         constraint("DesignEnvelope", _envelope, name="Design envelope and coil loading",
-                   inputs={**GEOMETRY_UNITS, "turns": "", "current": "A"},
+                   inputs={**GEOMETRY_UNITS, "turns": "", "current": "A", "fill_factor": ""},
                    outputs={"min_margin": "m", "outer_diameter": "m", "coil_current_density": "A/m^2"},
                    equation="distance of R, Rc, L, g, t to the envelope; D = 2 (R + g + t); J = N I / (k (R - Rc) z)"),
         constraint("ForceCapacity", _margin, name="Force capacity against demand",
@@ -214,7 +238,7 @@ def _state_chain(state: str, current: dict[str, str]) -> list[ConstraintUsage]:
             flux=f"PAR-FLUX-{s}.flux", saturation="MRDamper.Electromagnet.Core.saturation_flux_density", **areas),
         use(f"PAR-YIELD-{s}", "YieldStress", "MRDamper.Fluid", name=f"yield stress, {state} state",
             flux_density=f"PAR-B-{s}.gap", fluid_permeability="MRDamper.Fluid.relative_permeability",
-            yield_scale="MRDamper.Fluid.yield_scale"),
+            yield_scale="MRDamper.Fluid.yield_scale", volume_fraction="MRDamper.Fluid.volume_fraction"),
         use(f"PAR-FIELD-{s}", "FieldForce", "MRDamper.Geometry.Gap", name=f"field force, {state} state",
             flow_rate="PAR-FLOW.flow_rate", viscosity="MRDamper.Fluid.viscosity",
             piston_radius=GEOMETRY["piston_radius"], gap=GEOMETRY["gap"], yield_stress=f"PAR-YIELD-{s}.yield_stress",
@@ -249,7 +273,8 @@ def usages() -> list[ConstraintUsage]:
         *_state_chain("off", {"constant": "0 A"}),
         *_state_chain("on", {"binding": "MRDamper.Electromagnet.Coil.max_current"}),
         use("PAR-ENVELOPE", "DesignEnvelope", "MRDamper.Geometry", name="design envelope",
-            turns="MRDamper.Electromagnet.Coil.turns", current="MRDamper.Electromagnet.Coil.max_current", **GEOMETRY),
+            turns="MRDamper.Electromagnet.Coil.turns", current="MRDamper.Electromagnet.Coil.max_current",
+            fill_factor="MRDamper.Electromagnet.Coil.fill_factor", **GEOMETRY),
         use("PAR-FORCE-SAT-ON", "SaturatedDamperForce", "MRDamper", name="on-state force with saturation",
             **SATURATED_FORCE_BINDINGS),
     ]

@@ -24,11 +24,10 @@ from collections.abc import Mapping, Sequence
 from typing import TYPE_CHECKING, Any
 
 from mrdamper.solvers import valve
-from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.sysml.elements import ConstraintBlock
 
 from .blocks import constraint
-from .damper_design import GEOMETRY, GEOMETRY_UNITS, geometry_of
+from .damper_design import GEOMETRY, GEOMETRY_UNITS, MATERIAL_BINDINGS, MATERIAL_UNITS, geometry_of, materials_of
 
 if TYPE_CHECKING:
     from mrdamper.solvers.fem import FemResult
@@ -36,7 +35,7 @@ if TYPE_CHECKING:
 BINDINGS = {**GEOMETRY, "turns": "MRDamper.Electromagnet.Coil.turns",
             "rod_radius": "MRDamper.Geometry.Piston.rod_radius",
             "viscosity": "MRDamper.Fluid.viscosity", "yield_scale": "MRDamper.Fluid.yield_scale",
-            "velocity": "MRDamper.design_velocity"}
+            "velocity": "MRDamper.design_velocity", **MATERIAL_BINDINGS}
 OUTPUTS = {
     "network_gap_flux_density": "T", "fem_gap_flux_density": "T", "gap_deviation": "percent",
     "network_steel_max": "T", "fem_steel_section_max": "T", "fem_steel_peak": "T",
@@ -49,8 +48,10 @@ def _deviation_pct(fast: float, field: float) -> float:
 
 
 def _cross_check(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,
+                 steel_permeability: float, steel_polarization: float, volume_fraction: float,
                  **geometry_values: float) -> dict[str, float]:
-    return _solve(rod_radius, viscosity, yield_scale, current, velocity, **geometry_values)[0]
+    return _solve(rod_radius, viscosity, yield_scale, current, velocity, steel_permeability, steel_polarization,
+                  volume_fraction, **geometry_values)[0]
 
 
 def _cross_check_batch(calls: Sequence[Mapping[str, Any]], reference: Mapping[str, Any] | None = None
@@ -89,14 +90,15 @@ def _reference_field(call: tuple[tuple[str, Any], ...]) -> FemResult | None:
 
 
 def _solve(rod_radius: float, viscosity: float, yield_scale: float, current: float, velocity: float,
+           steel_permeability: float, steel_polarization: float, volume_fraction: float,
            start: FemResult | None = None, **geometry_values: float) -> tuple[dict[str, float], FemResult]:
     """The cross-check's outputs and the field solution they come from."""
     from mrdamper.solvers.fem import solve_axisymmetric  # noqa: PLC0415 - scikit-fem only when run
     geometry = geometry_of(**geometry_values, rod_radius=rod_radius)
-    fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
-    network = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear")
-    field = solve_axisymmetric(geometry, current, fluid=fluid, velocity_m_per_s=velocity, check_convergence=False,
-                               start=start)
+    steel, fluid = materials_of(viscosity, yield_scale, steel_permeability, steel_polarization, volume_fraction)
+    network = valve.damper_force(geometry, current, velocity, fluid=fluid, magnetic_model="nonlinear", steel=steel)
+    field = solve_axisymmetric(geometry, current, steel=steel, fluid=fluid, velocity_m_per_s=velocity,
+                               check_convergence=False, start=start)
     return {
         "network_gap_flux_density": network.gap_flux_density_t, "fem_gap_flux_density": field.gap_flux_density_t,
         "gap_deviation": _deviation_pct(network.gap_flux_density_t, field.gap_flux_density_t),
@@ -119,7 +121,7 @@ def constraints() -> list[ConstraintBlock]:
         constraint("MagneticsCrossCheck", _cross_check, batch=_cross_check_batch,
                    name="Reluctance network against the field solution",
                    inputs={**GEOMETRY_UNITS, "turns": "", "rod_radius": "m", "viscosity": "Pa*s", "yield_scale": "",
-                           "current": "A", "velocity": "m/s"},
+                           "current": "A", "velocity": "m/s", **MATERIAL_UNITS},
                    outputs=OUTPUTS, defaults=BINDINGS,
                    equation="B-H network (4.11)-(4.25) vs axisymmetric nonlinear FEM; "
                             "deviation = 100 |B_net / B_fem - 1|"),

@@ -11,11 +11,11 @@ on these values can fail when the geometry, the fluid or the car change.
 from __future__ import annotations
 
 from mrdamper.solvers import spring, valve
-from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.sysml.elements import ConstraintBlock, ConstraintUsage
 
 from .blocks import constraint, text_input, use
-from .damper_design import GEOMETRY, GEOMETRY_UNITS, MAGNETICS, SATURATED_FORCE_BINDINGS, geometry_of, saturated_force
+from .damper_design import (GEOMETRY, GEOMETRY_UNITS, MAGNETICS, MATERIAL_BINDINGS, MATERIAL_UNITS,
+                            SATURATED_FORCE_BINDINGS, geometry_of, materials_of, saturated_force)
 
 
 def _realised_damping(force_off: float, force_on: float, velocity: float, stiffness: float,
@@ -30,10 +30,11 @@ def _realised_damping(force_off: float, force_on: float, velocity: float, stiffn
 
 
 def _current_for_force(required_force: float, velocity: float, viscosity: float, yield_scale: float,
-                       rod_radius: float, **geometry: float) -> dict[str, float]:
-    fluid = CarlsonFluid(viscosity_pa_s=viscosity, yield_scale=yield_scale)
+                       rod_radius: float, steel_permeability: float, steel_polarization: float,
+                       volume_fraction: float, **geometry: float) -> dict[str, float]:
+    steel, fluid = materials_of(viscosity, yield_scale, steel_permeability, steel_polarization, volume_fraction)
     design = geometry_of(**geometry, rod_radius=rod_radius)
-    return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid)}
+    return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid, steel=steel)}
 
 
 def _designed_damper_law(force_off: float, force_full: float, velocity: float, current: float,
@@ -54,13 +55,13 @@ def constraints() -> list[ConstraintBlock]:
                    equation="zeta = (F / v) / (2 sqrt(K_s M_s)); thesis reading zeta = F / F_max (4.6)-(4.7)"),
         constraint("CurrentForForce", _current_for_force, name="Coil current for the required force",
                    inputs={"required_force": "N", "velocity": "m/s", "viscosity": "Pa*s", "yield_scale": "",
-                           "rod_radius": "m", **GEOMETRY_UNITS, "turns": ""},
+                           "rod_radius": "m", **GEOMETRY_UNITS, "turns": "", **MATERIAL_UNITS},
                    outputs={"current": "A"},
                    equation="smallest I with F_total(I, v) >= F_required, B-H circuit (4.11)-(4.31)"),
         constraint("DesignedDamperLaw", _designed_damper_law, name="Force law of the designed damper",
                    inputs={"force_off": "N", "force_full": "N", **GEOMETRY_UNITS, "turns": "", "rod_radius": "m",
                            "viscosity": "Pa*s", "yield_scale": "", "current": "A", "velocity": "m/s",
-                           "saturation": "T", "magnetics": text_input("magnetics", MAGNETICS)},
+                           "saturation": "T", "magnetics": text_input("magnetics", MAGNETICS), **MATERIAL_UNITS},
                    outputs={"viscous_damping": "N*s/m", "field_force_half": "N", "field_force_full": "N"},
                    equation="F = c xdot + F_tau(I) tanh(xdot / w): c = F(0 A, v) / v (4.29); "
                             "F_tau(I) = F(I, v) - F(0 A, v) at I/2 and I (4.30)-(4.31)"),
@@ -79,7 +80,7 @@ def usages() -> list[ConstraintUsage]:
             name="coil current for the required on-state force", required_force="PAR-REQUIRED-FORCE.force_on",
             velocity="MRDamper.design_velocity", viscosity="MRDamper.Fluid.viscosity",
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
-            turns="MRDamper.Electromagnet.Coil.turns", **GEOMETRY),
+            turns="MRDamper.Electromagnet.Coil.turns", **MATERIAL_BINDINGS, **GEOMETRY),
         use("PAR-DESIGNED-DAMPER", "DesignedDamperLaw", "MRDamper", name="force law of the designed damper",
             force_off="PAR-FORCE-OFF.force", force_full="PAR-FORCE-SAT-ON.force", **SATURATED_FORCE_BINDINGS),
     ]

@@ -13,6 +13,9 @@ from __future__ import annotations
 from mrdamper.solvers import semi_active
 from mrdamper.solvers.geometry import DEFAULT_BOUNDS_M, MM, SYMBOLS
 from mrdamper.solvers import calibration
+from mrdamper.solvers.fluid import CarlsonFluid
+from mrdamper.solvers.magnetic_materials import STEEL_RELATIVE_PERMEABILITY, FrohlichKennellySteel
+from mrdamper.solvers.design_limits import COIL_FILL_FACTOR
 from mrdamper.solvers.optimization import COIL_WIDTH_ENVELOPE_M, DESIGN_ENVELOPE_M
 from mrdamper.sysml.elements import Block, Part, ValueProperty
 
@@ -93,7 +96,9 @@ def blocks() -> list[Block]:
                        value("lag", "s", semi_active.DEFAULT_LAG_S, "MR damper response time, thesis 2.3 "
                              "(below 5 ms): the command filter eta = 1 / lag", domain="positive"),
                        value("skyhook_damping", "N*s/m", semi_active.DEFAULT_SKYHOOK_NS_PER_M, "continuous "
-                             "skyhook gain c_sky: the body damping of the thesis PID's Kd", domain="non-negative"),
+                             "skyhook gain c_sky: the K_d of the PID designed for the thesis car and its 2184 N "
+                             "damper (pid.design_pid()'s defaults), not of PAR-PID-DESIGN (12080 for the "
+                             "optimized damper)", domain="non-negative"),
                        value("groundhook_damping", "N*s/m", semi_active.DEFAULT_GROUNDHOOK_NS_PER_M,
                              "continuous groundhook gain c_ground: C0a of Table 2.4", domain="non-negative")]),
         _block("MRDamper", "MR damper", "Monotube magnetorheological damper, thesis chapter 4.",
@@ -111,18 +116,29 @@ def blocks() -> list[Block]:
         _block("MRDamper.Electromagnet.Coil", "Coil", "Excitation coil; turns calibrated (THESIS-NOTES).",
                values=[value("max_current", "A", 2.0, "full excitation current, thesis 4.2"),
                        value("turns", "", None, "N, calibrated (PAR-CALIBRATION)"),
+                       value("fill_factor", "", COIL_FILL_FACTOR, "k, the copper's share of the coil window's "
+                             "cross-section (R - Rc) z: the current density is N I / (k (R - Rc) z)",
+                             domain="positive"),
                        value("width", "m", calibration.DEFAULT_COIL_WIDTH_M,
                              "z, the coil window's axial width: the calibration's coil of the thesis piston "
                              "(calibration.DEFAULT_COIL_WIDTH_M); the optimized and robust variants choose "
                              f"it within {COIL_WIDTH_ENVELOPE_M[0] / MM:g}-{COIL_WIDTH_ENVELOPE_M[1] / MM:g} mm",
                              (COIL_WIDTH_ENVELOPE_M[0], COIL_WIDTH_ENVELOPE_M[1]))]),
         _block("MRDamper.Electromagnet.Core", "Core", "Low-carbon steel magnetic links.",
-               values=[value("relative_permeability", "", 1600.0, "mu_s, thesis 4.3"),
-                       value("saturation_flux_density", "T", 1.5, "low-carbon steel knee")]),
+               values=[value("relative_permeability", "", STEEL_RELATIVE_PERMEABILITY, "mu_s, thesis 4.3: the "
+                             "linear circuit's, and the initial permeability of the B-H curve", domain="positive"),
+                       value("saturation_polarization", "T", FrohlichKennellySteel.saturation_polarization_t,
+                             "J_s of the steel's Frohlich-Kennelly B-H curve: AISI 1010/1018 low-carbon steel "
+                             "(pure iron 2.15 T, Bozorth 1951)", domain="positive"),
+                       value("saturation_flux_density", "T", 1.5, "low-carbon steel knee: a link above it "
+                             "counts as saturated (saturated_links)")]),
         _block("MRDamper.Fluid", "MR fluid", "Lord MRF-132DG magnetorheological fluid.",
                values=[value("relative_permeability", "", 5.5, "mu_mr, thesis 4.3"),
                        value("viscosity", "Pa*s", None, "effective viscosity, calibrated (datasheet 0.112)"),
                        value("yield_scale", "", None, "scale on Carlson's yield-stress fit, calibrated"),
+                       value("volume_fraction", "", CarlsonFluid.volume_fraction, "iron volume fraction phi of "
+                             "Carlson's yield stress (4.28) and B-H curve: MRF-132DG (LORD DS7015)",
+                             domain="positive"),
                        value("max_flux_density", "T", 1.5, "Bmax of (4.34): MRF-132DG near saturation")]),
         _block("MRDamper.Geometry", "Damper geometry", "Piston, cylinder and the annular gap, Figure 4.1.",
                {"piston": "MRDamper.Geometry.Piston", "cylinder": "MRDamper.Geometry.Cylinder",

@@ -54,12 +54,14 @@ LIMIT_VALUES = {"max_current_a": ("MRDamper.Electromagnet.Coil.max_current", "A"
                 "max_gap_flux_density_t": ("REQ-CMP-002", "T"),
                 "max_steel_flux_density_t": ("REQ-CMP-003", "T"),
                 "max_outer_diameter_m": ("REQ-CMP-005", "m"),
-                "max_coil_current_density_a_per_m2": ("REQ-CMP-006", "A/m^2")}
+                "max_coil_current_density_a_per_m2": ("REQ-CMP-006", "A/m^2"),
+                "coil_fill_factor": ("MRDamper.Electromagnet.Coil.fill_factor", "")}
 
 
 def design_limits(read: ModelValue) -> DesignLimits:
     """The limits of the design: the coil's full current and the thresholds of the requirements
-    on the gap and steel flux densities, the package diameter and the coil current density."""
+    on the gap and steel flux densities, the package diameter and the coil current density (with
+    the coil's fill factor, which that density is computed with)."""
     return DesignLimits(**{name: read(path, unit) for name, (path, unit) in LIMIT_VALUES.items()})
 
 

@@ -125,12 +125,13 @@ requirements:
     criterion: "AN-PID-STEP.settling_time <= 5 s"
   - id: REQ-SYS-020
     name: Closed-loop stability
-    text: Every closed-loop pole of the PID-controlled linearized suspension shall lie in the left half plane.
-    source: thesis 5.3, (5.13)-(5.15) and figure 5.2
+    text: Every closed-loop pole of the PID-controlled linearized suspension, with the damper's response time between the PID and its force, shall lie in the left half plane.
+    source: thesis 5.3, (5.13)-(5.15) and figure 5.2; the response time of thesis 2.3 (Controller.lag)
+    rationale: the design keeps every pole of its own loop (no lag) at or left of -0.1 1/s, so its poles cannot show an unstable design; the verdict is on the loop the design leaves the lag out of
     derived_from: [REQ-STK-002]
     satisfied_by: [Controller]
-    verified_by: [PAR-PID-DESIGN]
-    criterion: "PAR-PID-DESIGN.max_real_pole < 0 1/s"
+    verified_by: [PAR-PID-STABILITY]
+    criterion: "PAR-PID-STABILITY.max_real_pole < 0 1/s"
   - id: REQ-SYS-022
     name: Road holding
     text: On the ISO 8608 class C road the dynamic tire deflection shall stay below the static tire deflection, so that the tire never leaves the road.

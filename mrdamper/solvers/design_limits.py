@@ -1,7 +1,8 @@
 """The limits a damper design is held to (SI): coil current, flux densities, coil current
-density and package diameter, one :class:`DesignLimits` for the saturation-aware search and
-its chance-constrained rerun. The defaults are the built-in project's requirement thresholds
-(REQ-CMP-002/003/005/006) and coil current; the project's variant generators pass its own.
+density (with the coil's fill factor it is computed with) and package diameter, one
+:class:`DesignLimits` for the saturation-aware search and its chance-constrained rerun. The
+defaults are the built-in project's requirement thresholds (REQ-CMP-002/003/005/006), coil
+current and fill factor; the project's variant generators pass its own.
 """
 
 from __future__ import annotations
@@ -12,6 +13,9 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, valve
 from mrdamper.solvers.checks import positive
 from mrdamper.solvers.geometry import MM
+
+#: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
+COIL_FILL_FACTOR = 0.6
 
 MAX_GAP_FLUX_DENSITY_T = 1.5  # B_max of (4.34); the linear circuit, MRF-132DG near saturation
 MAX_STEEL_FLUX_DENSITY_T = magnetic.STEEL_SATURATION_LIMIT_T  # 1.5 T, low-carbon steel knee
@@ -39,6 +43,8 @@ class DesignLimits:
     max_steel_flux_density_t: float = MAX_STEEL_FLUX_DENSITY_T
     max_coil_current_density_a_per_m2: float = MAX_COIL_CURRENT_DENSITY_A_PER_M2
     max_outer_diameter_m: float = MAX_OUTER_DIAMETER_M
+    #: k of the current density N I / (k (R - Rc) z): the copper's share of the coil window
+    coil_fill_factor: float = COIL_FILL_FACTOR
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
@@ -47,9 +53,11 @@ class DesignLimits:
         for name in ("max_gap_flux_density_t", "max_steel_flux_density_t", "max_coil_current_density_a_per_m2",
                      "max_outer_diameter_m"):
             positive(name, getattr(self, name))
+        if not 0.0 < self.coil_fill_factor <= 1.0:
+            raise ParameterError(f"must be in (0, 1], got {self.coil_fill_factor!r}", element="coil_fill_factor")
 
 
 DEFAULT_LIMITS = DesignLimits()
 
-__all__ = ["DEFAULT_LIMITS", "MAX_COIL_CURRENT_DENSITY_A_PER_M2", "MAX_GAP_FLUX_DENSITY_T", "MAX_OUTER_DIAMETER_M",
-           "MAX_STEEL_FLUX_DENSITY_T", "DesignLimits"]
+__all__ = ["COIL_FILL_FACTOR", "DEFAULT_LIMITS", "MAX_COIL_CURRENT_DENSITY_A_PER_M2", "MAX_GAP_FLUX_DENSITY_T",
+           "MAX_OUTER_DIAMETER_M", "MAX_STEEL_FLUX_DENSITY_T", "DesignLimits"]

@@ -51,7 +51,7 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import spring, valve
 from mrdamper.solvers.checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
-from mrdamper.solvers.design_limits import DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
+from mrdamper.solvers.design_limits import COIL_FILL_FACTOR, DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.geometry import (
     DEFAULT_BOUNDS_M,
@@ -65,9 +65,6 @@ from mrdamper.solvers.pattern_search import hooke_jeeves
 MIN_OFF_STATE_FORCE_N = 826.0  # (4.6): 0.25 x 3306 N (826 N reading, not 726 N)
 MIN_ON_STATE_FORCE_N = 2150.0  # (4.7)
 OFF_STATE_TOLERANCE = 0.05  # section 4.2: "a tolerance of 5 percent" on the off-state force
-#: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
-COIL_FILL_FACTOR = 0.6
-
 #: Design envelope (lower, upper) in m of the saturation-aware search, wider than the
 #: thesis box of Tables 4.1/4.2 (:data:`mrdamper.solvers.geometry.DEFAULT_BOUNDS_M`):
 #:
@@ -216,6 +213,7 @@ def saturation_aware_problem(
         max_steel_flux_density_t=limits.max_steel_flux_density_t,
         max_coil_current_density_a_per_m2=limits.max_coil_current_density_a_per_m2,
         max_outer_diameter_m=limits.max_outer_diameter_m,
+        coil_fill_factor=limits.coil_fill_factor,
         coil_width_bounds_m=COIL_WIDTH_ENVELOPE_M,
     )
 

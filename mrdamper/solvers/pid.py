@@ -42,7 +42,7 @@ import scipy.linalg
 import scipy.optimize
 
 from mrdamper.errors import ParameterError, SolverError
-from mrdamper.solvers import thesis_plant
+from mrdamper.solvers import checks, thesis_plant
 from mrdamper.solvers.linearize import (
     THESIS_BOUC_WEN,
     THESIS_CAR,
@@ -235,6 +235,23 @@ def closed_loop_poles(plant: LinearPlant, gains: PidGains) -> np.ndarray:
     return poles[np.argsort(poles.real)]
 
 
+def lagged_loop_poles(plant: LinearPlant, gains: PidGains, lag_s: float) -> np.ndarray:
+    """Eigenvalues (1/s) of the closed force loop with a first-order lag of ``lag_s`` (s) between
+    the PID's U_c and the force the actuator gives, F' = (U_c - F) / lag (the damper's response
+    time), sorted by real part: the state is [x, integral of e, F]. The design loop is its limit
+    for lag -> 0, plus a pole near -1 / lag."""
+    lag_s = checks.positive("lag", lag_s)
+    n = plant.a.shape[0]
+    a = np.zeros((n + 2, n + 2))
+    a[:n, :n] = plant.a
+    a[:n, n + 1] = plant.b_force
+    a[n, 0] = -1.0  # q' = r - z_s at r = 0
+    a[n + 1, 0], a[n + 1, 1], a[n + 1, n] = -gains.kp / lag_s, -gains.kd / lag_s, gains.ki / lag_s
+    a[n + 1, n + 1] = -1.0 / lag_s
+    poles = np.linalg.eigvals(a)
+    return poles[np.argsort(poles.real)]
+
+
 def force_loop_transfer(plant: LinearPlant, gains: PidGains) -> control.TransferFunction:
     """L(s) = C(s) P(s): PID (5.12) times P(s) = z_s / U_c, broken at the actuator."""
     import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
@@ -270,24 +287,30 @@ def design_pid(
     step_m: float = DESIGN_STEP_M,
     force_limit_n: float = DESIGN_FORCE_LIMIT_N,
     settling_limit_s: float = DESIGN_SETTLING_LIMIT_S,
+    spring_stiffness_n_per_m: float = THESIS_CAR.spring_stiffness_n_per_m,
 ) -> PidDesign:
-    """ZN start, then constrained overshoot minimisation (module docstring); see :class:`PidDesign`."""
+    """ZN start, then constrained overshoot minimisation (module docstring); see :class:`PidDesign`.
+    ``step_m`` (m) is the road step tuned for, ``spring_stiffness_n_per_m`` (N/m) the plant car's
+    spring rate, which scales the Ziegler-Nichols start (the thesis car's by default)."""
     if force_limit_n <= 0.0 or settling_limit_s <= 0.0 or step_m <= 0.0:
         raise ParameterError("step, force limit and settling limit must be positive", element="design_pid")
+    spring_stiffness_n_per_m = checks.positive("spring_stiffness", spring_stiffness_n_per_m)
     if plant is None:
-        return _cached_default_design(step_m, force_limit_n, settling_limit_s)
-    return _design(plant, step_m, force_limit_n, settling_limit_s)
+        return _cached_default_design(step_m, force_limit_n, settling_limit_s, spring_stiffness_n_per_m)
+    return _design(plant, step_m, force_limit_n, settling_limit_s, spring_stiffness_n_per_m)
 
 
 @functools.lru_cache(maxsize=8)
-def _cached_default_design(step_m: float, force_limit_n: float, settling_limit_s: float) -> PidDesign:
-    return _design(_design_plant(), step_m, force_limit_n, settling_limit_s)
+def _cached_default_design(step_m: float, force_limit_n: float, settling_limit_s: float,
+                           spring_stiffness_n_per_m: float) -> PidDesign:
+    return _design(_design_plant(), step_m, force_limit_n, settling_limit_s, spring_stiffness_n_per_m)
 
 
-def _design(plant: LinearPlant, step_m: float, force_limit_n: float, settling_limit_s: float) -> PidDesign:
+def _design(plant: LinearPlant, step_m: float, force_limit_n: float, settling_limit_s: float,
+            spring_stiffness_n_per_m: float) -> PidDesign:
     import control  # noqa: PLC0415 - python-control (and scipy.signal) take about a second to import
     zn = ziegler_nichols_thesis()
-    kp0 = zn.gains.kp * THESIS_CAR.spring_stiffness_n_per_m
+    kp0 = zn.gains.kp * spring_stiffness_n_per_m
     start = PidGains(kp0, kp0 / (zn.ultimate_period_s / 2.0), kp0 * zn.ultimate_period_s / 8.0)
     result = scipy.optimize.minimize(
         _objective,

@@ -73,7 +73,7 @@ MAX_CURRENT_A = 2.0  # chapter 4
 VOLTS_PER_AMP = 2.5  # stated mapping: 0-2 A <-> 0-5 V
 MAX_FORCE_N = 2184.0  # chapter 4, 2183.6 N at 2 A, 0.5 m/s
 DEFAULT_LAG_S = 0.005  # section 2.3, response time below 5 ms
-DEFAULT_SKYHOOK_NS_PER_M = 8749.0  # the PID's K_d: the same body damping as the PID
+DEFAULT_SKYHOOK_NS_PER_M = 8749.0  # K_d of pid.design_pid()'s default design (thesis car, 2184 N damper)
 DEFAULT_GROUNDHOOK_NS_PER_M = 4400.0  # C0a of Table 2.4
 CONTROLLER_NAMES = ("none", "pid", "pid-mr", "skyhook", "skyhook-onoff", "skyhook-lowpass", "groundhook",
                     "groundhook-onoff", "lqr")

@@ -23,6 +23,7 @@ from mrdamper.solvers import magnetic
 from mrdamper.solvers.checks import in_range, positive
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.geometry import DamperGeometry
+from mrdamper.solvers.magnetic_materials import MagneticMaterial
 
 MAX_CURRENT_A = 2.0  # thesis section 4.3: 0-2 A
 CURRENT_CHECK_LIMIT_A = 10.0 * MAX_CURRENT_A  # beyond the 0-2 A design range, for studies of the circuit only
@@ -94,13 +95,15 @@ def damper_force(
     *,
     fluid: FluidModel,
     magnetic_model: str = "linear",
+    steel: MagneticMaterial | None = None,
 ) -> ForceBreakdown:
     """Viscous, field and total damper force (N), (4.26)-(4.31), at a coil current (A)
     and a piston velocity (m/s).
 
     ``fluid`` is the MR fluid (the calibrated MRF-132DG is
     :func:`mrdamper.solvers.calibration.calibrated_fluid`). ``magnetic_model`` is
-    ``"linear"`` (the thesis, mu_r 5.5 / 1600) or ``"nonlinear"`` (B-H curves).
+    ``"linear"`` (the thesis, mu_r 5.5 / 1600) or ``"nonlinear"`` (B-H curves: ``steel``'s, by
+    default Frohlich-Kennelly low-carbon steel, and the fluid's).
     """
     if not 0.0 <= current_a <= CURRENT_CHECK_LIMIT_A or not math.isfinite(current_a):
         raise ParameterError(f"must be between 0 and {CURRENT_CHECK_LIMIT_A:g} A, got {current_a!r}",
@@ -111,7 +114,7 @@ def damper_force(
         circuit = magnetic.solve_linear(geometry, current_a)
     elif magnetic_model == "nonlinear":
         circuit = magnetic.solve_nonlinear(
-            geometry, current_a, fluid=fluid if hasattr(fluid, "field_from_flux_density") else None
+            geometry, current_a, steel=steel, fluid=fluid if hasattr(fluid, "field_from_flux_density") else None
         )
     else:
         raise ParameterError("must be 'linear' or 'nonlinear'", element="magnetic_model")
@@ -148,6 +151,7 @@ def current_for_force(
     max_current_a: float = CURRENT_CHECK_LIMIT_A,
     magnetic_model: str = "nonlinear",
     tolerance_a: float = 1e-6,
+    steel: MagneticMaterial | None = None,
 ) -> float:
     """The smallest coil current (A) at which the total force (4.31) at ``velocity_m_per_s``
     reaches ``force_n`` (N); 0 when the off-state force already does, +inf when not even
@@ -155,13 +159,15 @@ def current_for_force(
     crosses ``force_n`` to within a quarter of ``tolerance_a``, and the current returned is that
     root plus half the tolerance: at least the crossing and less than ``tolerance_a`` above it
     (what bisection to ``tolerance_a`` guarantees), in about half its force evaluations.
+    ``steel`` is the B-H curve of the nonlinear circuit (see :func:`damper_force`).
     """
     positive("force_n", force_n)
     in_range("max_current_a", max_current_a, 0.0, CURRENT_CHECK_LIMIT_A, "A")
     in_range("tolerance_a", tolerance_a, 1e-12, CURRENT_CHECK_LIMIT_A, "A")  # finer meets brentq's own rtol
 
     def shortfall(current_a: float) -> float:
-        force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model)
+        force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model,
+                             steel=steel)
         return force.total_n - force_n
 
     ends = {0.0: shortfall(0.0)}

@@ -30,7 +30,8 @@ def _inputs(geometry: DamperGeometry, current: float) -> dict[str, float]:
             "pole_length": geometry.pole_length_m, "gap": geometry.gap_m,
             "cylinder_thickness": geometry.cylinder_thickness_m, "coil_width": geometry.coil_width_m,
             "turns": geometry.coil_turns, "rod_radius": geometry.effective_rod_radius_m,
-            "viscosity": fit.viscosity_pa_s, "yield_scale": fit.yield_scale, "current": current, "velocity": 0.5}
+            "viscosity": fit.viscosity_pa_s, "yield_scale": fit.yield_scale, "current": current, "velocity": 0.5,
+            "steel_permeability": 1600.0, "steel_polarization": 2.0, "volume_fraction": 0.32}
 
 
 def test_the_cross_check_puts_the_b_h_network_beside_the_field_solution(project):

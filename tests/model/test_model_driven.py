@@ -7,6 +7,8 @@ import math
 import pytest
 
 from mrdamper.cli import main
+from mrdamper.sysml.elements import ConstraintUsage
+from mrdamper.sysml.evaluator import Evaluator
 from mrdamper.verify.project import load_project
 from mrdamper.verify.run import verify
 
@@ -30,6 +32,27 @@ def test_every_case_reads_its_road_from_a_road_block():
         binding = case.binding("road")
         if binding is not None:
             assert project.model.kind(binding.value) == "block" and binding.value.startswith("Road.")
+
+
+def test_every_comparison_runs_its_two_cases_on_one_road_record():
+    # a review found REQ-SYS-012 comparing a 20 s passive run with a 10 s MR one (35 % for 20 %)
+    model = load_project(None, "optimized").model
+    usages = {usage.id: usage for usage in model.elements(ConstraintUsage)}
+
+    def scenario(case: ConstraintUsage) -> tuple:
+        bindings = {b.parameter: b.value for b in case.bindings}
+        return bindings.get("road"), case.constants.get("duration"), case.constants.get("dt")
+
+    compared = 0
+    for usage in usages.values():
+        bindings = {b.parameter: b.value for b in usage.bindings}
+        if not usage.type.startswith("Improvement"):
+            continue
+        baseline, candidate = (usages[bindings[side].rsplit(".", 1)[0]] for side in ("baseline", "candidate"))
+        assert scenario(baseline) == scenario(candidate), (usage.id, baseline.id, candidate.id)
+        assert scenario(baseline)[0] is not None, usage.id
+        compared += 1
+    assert compared >= 9
 
 
 @pytest.mark.parametrize(("old", "new", "words"), [
@@ -175,3 +198,31 @@ def test_the_optimized_design_keeps_the_package_its_requirement_states(builtin_c
     assert 0.077 < diameter <= 0.078 + 1e-12  # m: the search was held to the new limit, and used it
     verdict = next(v for v in run.verdicts if v.id == "REQ-CMP-005")
     assert verdict.status.value == "PASS"
+
+
+MATERIALS = {"MRDamper.Electromagnet.Core.relative_permeability": 800.0,
+             "MRDamper.Electromagnet.Core.saturation_polarization": 1.7, "MRDamper.Fluid.volume_fraction": 0.28}
+# the B-H circuit's readers: the on-state force, the current for the required force, the designed damper's law
+# and both sides of the FEM cross-check
+MATERIAL_READERS = ("PAR-FORCE-SAT-ON.force", "PAR-CURRENT-FOR-FORCE.current", "PAR-DESIGNED-DAMPER.field_force_half",
+                    "AN-MAG-2A.network_force", "AN-MAG-2A.fem_force")
+
+
+@pytest.mark.parametrize("path", sorted(MATERIALS))
+def test_the_model_s_steel_and_fluid_are_the_b_h_circuit_s(path: str):
+    # a review found these values dead: the circuit took the solver's default steel and fluid
+    model = load_project(None, "optimized").model
+    evaluator = Evaluator()
+    base = evaluator.evaluate(model).values
+    moved = evaluator.evaluate(model, {path: MATERIALS[path]}).values
+    for reader in MATERIAL_READERS:
+        assert moved[reader].value != pytest.approx(base[reader].value, rel=1e-6), (path, reader)
+
+
+def test_the_coil_s_fill_factor_sets_its_current_density():
+    model = load_project(None, "optimized").model
+    evaluator = Evaluator()
+    density = "PAR-ENVELOPE.coil_current_density"
+    base = evaluator.evaluate(model).values[density].value
+    thinner = evaluator.evaluate(model, {"MRDamper.Electromagnet.Coil.fill_factor": 0.5}).values[density].value
+    assert thinner == pytest.approx(base * 0.6 / 0.5, rel=1e-12)  # N I / (k (R - Rc) z)

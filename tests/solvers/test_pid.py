@@ -60,3 +60,30 @@ def test_a_linear_plant_loop_with_the_design_gains_tracks_the_road_step() -> Non
     t, zs, force = pid.step_response(reduced(linearize_bouc_wen()), design.gains, duration_s=60.0)
     assert abs(zs[-1] - pid.DESIGN_STEP_M) < 1e-3 * pid.DESIGN_STEP_M
     assert abs(force[-1]) < 1.0
+
+
+def _lagged_loop_poles_by_python_control(plant, gains: pid.PidGains, lag_s: float) -> np.ndarray:
+    """The same loop built independently: -C(s) / (lag s + 1) around z_s / U_c, with D on z_s only."""
+    import control  # noqa: PLC0415
+
+    p = control.ss(plant.a, plant.b_force[:, None], np.eye(plant.a.shape[0])[:2], 0.0)  # z_s and zdot_s
+    law = control.ss([[0.0]], [[-1.0, 0.0]], [[gains.ki]], [[-gains.kp, -gains.kd]])  # q' = -z_s
+    lag = control.tf([1.0], [lag_s, 1.0])
+    loop = control.feedback(p, control.series(law, control.ss(lag)), sign=+1)
+    return np.sort_complex(loop.poles())
+
+
+def test_the_lagged_loop_has_python_control_s_poles_and_tends_to_the_design_loop() -> None:
+    plant = reduced(linearize_bouc_wen())
+    gains = pid.PidGains(16110.0, 18380.0, 12080.0)
+    ours = np.sort_complex(pid.lagged_loop_poles(plant, gains, 0.005))
+    assert np.allclose(ours, _lagged_loop_poles_by_python_control(plant, gains, 0.005), rtol=1e-8, atol=1e-8)
+    fast = pid.lagged_loop_poles(plant, gains, 1e-7)
+    slow_part = np.sort_complex(fast[np.abs(fast) < 1e5])
+    assert np.allclose(slow_part, np.sort_complex(pid.closed_loop_poles(plant, gains)), rtol=1e-4)
+
+
+def test_the_lagged_loop_shows_an_integral_gain_that_destabilises() -> None:
+    plant = reduced(linearize_bouc_wen())
+    assert pid.lagged_loop_poles(plant, pid.PidGains(16110.0, 18380.0, 12080.0), 0.005).real.max() < 0.0
+    assert pid.lagged_loop_poles(plant, pid.PidGains(16110.0, 1e6, 12080.0), 0.005).real.max() > 0.0
