@@ -132,11 +132,13 @@ def check_replaceable(target: str | Path, kind: ReportFolder) -> None:
         existing = next(p for p in target.absolute().parents if p.exists())
         if not existing.is_dir():
             raise OutputError(f"cannot be made: {existing} is not a folder", element=str(target))
+        _check_writable(existing, target)
         return
     if not target.is_dir():
         raise OutputError("exists and is not a folder; the reports need a folder of their own", element=str(target))
     entries = {p.name for p in target.iterdir()} - DESKTOP_FILES
     if not entries or (kind.main_file in entries and entries <= kind.names):
+        _check_writable(target.absolute().parent, target)
         return
     foreign = sorted(entries - kind.names)
     what = (f"{', '.join(foreign[:3])}{' ...' if len(foreign) > 3 else ''}, which these reports never write"
@@ -219,6 +221,16 @@ def signals_deferred() -> Iterator[None]:
             raise raised  # a signal that came while the handlers were put back, from its own handler
         if caught and installed:
             signal.raise_signal(signal.SIGTERM if signal.SIGTERM in caught else signal.SIGINT)
+
+
+def _check_writable(folder: Path, target: Path) -> None:
+    """OutputError naming ``target`` unless a folder can be made in ``folder`` (and is removed
+    again): what the staging folder and the swap need, tried rather than read from the mode bits,
+    which a read-only file system, an immutable folder or root's rights make untrue."""
+    try:
+        Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".probe", dir=folder)).rmdir()
+    except OSError as err:
+        raise OutputError(f"cannot be written: {folder}: {err.strerror or err}", element=str(target)) from None
 
 
 @contextmanager

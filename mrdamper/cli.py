@@ -14,10 +14,12 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
+import re
 import signal
 import sys
 import traceback
 from collections.abc import Iterator, Sequence
+from pathlib import Path
 from typing import NoReturn
 
 
@@ -36,8 +38,9 @@ from mrdamper import __version__  # noqa: E402 - after the thread limit, before 
 from mrdamper.commands import REGISTRY, Command, Entry, entry  # noqa: E402
 from mrdamper.errors import MrdamperError  # noqa: E402
 
-INTERRUPTED, TERMINATED = 130, 143  # 128 + SIGINT, 128 + SIGTERM: what a shell reports for them
+INTERRUPTED, TERMINATED, PIPE_CLOSED = 130, 143, 141  # 128 + SIGINT, SIGTERM, SIGPIPE: what a shell reports
 STOP_CODES = f"""  {INTERRUPTED}  interrupted (Ctrl-C), {TERMINATED} terminated (SIGTERM): nothing is left half-written
+  {PIPE_CLOSED}  the output's reader stopped reading (as `| head` does): the rest is not printed
 """
 EXIT_CODES = """exit codes:
   0  success: every requirement passes
@@ -126,6 +129,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _stopped("interrupted", INTERRUPTED, debug=args.debug)
     except Terminated:
         return _stopped("terminated", TERMINATED, debug=args.debug)
+    except BrokenPipeError:
+        return _pipe_closed()
+    except OSError as err:  # a file or folder that cannot be written or read, named as the user gave it
+        return _report(_os_message(err), debug=args.debug)
     except Exception as err:  # noqa: BLE001 - the CLI promises one line and exit 2
         return _report(f"internal error: {type(err).__name__}: {err} (run again with --debug for the traceback)",
                        debug=args.debug)
@@ -166,6 +173,31 @@ def _stopped(what: str, code: int, *, debug: bool) -> int:
         traceback.print_exc()
     print(f"error: {what}; nothing was left half-written", file=sys.stderr)
     return code
+
+
+def _pipe_closed() -> int:
+    """Stop quietly when standard output's reader has gone: point standard output at the null
+    device, so that Python's flush at exit raises nothing more."""
+    with contextlib.suppress(OSError, ValueError):
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return PIPE_CLOSED
+
+
+# the temporary names mrdamper.atomic gives what it writes, beside the target
+_STAGING = re.compile(r"^\.(?P<name>.+)\.[A-Za-z0-9_]{8}\.(?:new|old|probe|tmp(?:\.[^.]+)?)$")
+
+
+def _os_message(err: OSError) -> str:
+    """``<path>: <reason>`` of a file error, the path of what was being written rather than the
+    temporary name beside it (``.<name>.<random>.new``)."""
+    path = err.filename if err.filename is not None else None
+    if path is None:
+        return f"{err.strerror or err}"
+    where = Path(os.fsdecode(path))
+    staged = _STAGING.match(where.name)
+    if staged:
+        where = where.with_name(staged["name"])
+    return f"{where}: cannot be written or read: {err.strerror or err}"
 
 
 def _report(*messages: str, debug: bool) -> int:

@@ -16,6 +16,7 @@ from mrdamper import atomic
 from mrdamper.commands import Command
 from mrdamper.errors import ParameterError, UnitError, UsageError
 from mrdamper.solvers import dampers, metrics, piston, roads
+from mrdamper.solvers.checks import non_negative
 from mrdamper.solvers.quarter_car import QuarterCarParams, Response, simulate
 from mrdamper.solvers.semi_active import CONTROLLER_NAMES, MR_DAMPERS, build_controller
 from mrdamper.sysml.units import convert, parse_quantity
@@ -38,9 +39,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--road", choices=sorted(roads.REGISTRY), help="road profile (or --piston)")
     parser.add_argument("--piston", choices=PISTON_DRIVES,
                         help="drive the damper alone with x = A sin(2 pi f t) instead of a quarter car on a road")
-    parser.add_argument("--amplitude", default="10 mm", help="piston amplitude with a unit (default 10 mm)")
-    parser.add_argument("--frequency", default="2 Hz", help="piston frequency with a unit (default 2 Hz)")
-    parser.add_argument("--cycles", type=float, default=3.0, help="periods to drive; the last one is the loop")
+    parser.add_argument("--amplitude", default=None, help="piston amplitude with a unit (default 10 mm; --piston only)")
+    parser.add_argument("--frequency", default=None, help="piston frequency with a unit (default 2 Hz; --piston only)")
+    parser.add_argument("--cycles", type=float, default=None,
+                        help="periods to drive; the last one is the loop (default 3; --piston only)")
     parser.add_argument("--voltage", type=float, default=None, help="constant command v in V (default: the damper's)")
     parser.add_argument("--duration", type=float, default=10.0, help="simulated time in s (default 10)")
     parser.add_argument("--dt", type=float, default=None, help="fixed time step in s (default: the damper's)")
@@ -58,7 +60,8 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
         "act through the MR damper (Bouc-Wen or Spencer, current 0-2 A, dissipative only)",
     )
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
-    parser.add_argument("--plot", type=Path, default=None, metavar="FILE.png", help="draw response, force, road")
+    parser.add_argument("--plot", type=Path, default=None, metavar="FILE.png",
+                        help=f"draw response, force, road (a file ending .{', .'.join(PLOT_FORMATS)})")
     parser.epilog = (parser.epilog or "") + "\n" + _param_help() + "\n"
 
 
@@ -142,10 +145,11 @@ def run(args: argparse.Namespace) -> int:
     plotted on request) or the damper alone on a ``--piston`` drive; exit code 0."""
     if (args.road is None) == (args.piston is None):
         raise UsageError("give either --road (a quarter car on a road) or --piston (the damper alone)")
+    _check_options(args)
     base = dampers.parameter_set(args.damper)
     car_values, damper_values = _parse_params(args.param, base)
     car = QuarterCarParams().with_values(**car_values)
-    damper = base.with_values(**damper_values)
+    damper = _with_voltage(base.with_values(**damper_values), args)
     if args.piston is not None:
         return _run_piston(args, damper)
     if args.seed < 0:
@@ -191,13 +195,45 @@ def _quantity(text: str, unit: str, name: str) -> float:
         raise UnitError(f"--{name}: {err.message}") from None
 
 
+#: what matplotlib writes a figure as, by the file's ending
+PLOT_FORMATS = ("png", "pdf", "svg", "jpg", "jpeg", "tif", "tiff", "webp", "eps", "ps")
+PISTON_ONLY = ("amplitude", "frequency", "cycles")
+
+
+def _check_options(args: argparse.Namespace) -> None:
+    """UsageError for an option the chosen run would ignore, or a plot file matplotlib cannot
+    write, before anything is simulated."""
+    if args.road is not None:
+        given = [f"--{name}" for name in PISTON_ONLY if getattr(args, name) is not None]
+        if given:
+            raise UsageError(f"{', '.join(given)} drive{'s' if len(given) == 1 else ''} the damper alone: give "
+                             "--piston, not --road")
+    elif args.controller != "none":
+        raise UsageError("--controller drives a quarter car: give --road, not --piston")
+    if args.voltage is not None and args.controller != "none":
+        raise UsageError("--voltage holds the command constant; a --controller commands it")
+    if args.plot is not None:
+        ending = args.plot.suffix.lower().removeprefix(".")
+        if args.plot.is_dir() or ending not in PLOT_FORMATS:
+            raise UsageError(f"--plot {args.plot}: give a file ending .{', .'.join(PLOT_FORMATS)}")
+
+
+def _with_voltage(damper: dampers.Damper, args: argparse.Namespace) -> dampers.Damper:
+    """The damper with its command held at ``--voltage`` (V) from the start, if given."""
+    if args.voltage is None:
+        return damper
+    if not hasattr(damper, "initial_filter_v"):
+        raise UsageError(f"--voltage: the {args.damper} damper takes no command voltage")
+    voltage = non_negative("voltage", args.voltage)
+    return damper.with_values(voltage_v=voltage, initial_filter_v=voltage)
+
+
 def _run_piston(args: argparse.Namespace, damper: dampers.Damper) -> int:
     """The damper alone on a sine drive: the last cycle's force-velocity loop, printed or as JSON."""
-    amplitude = _quantity(args.amplitude, "m", "amplitude")
-    frequency = _quantity(args.frequency, "Hz", "frequency")
-    if args.voltage is not None and hasattr(damper, "initial_filter_v"):
-        damper = damper.with_values(voltage_v=args.voltage, initial_filter_v=args.voltage)
-    response = piston.sine_drive(damper, amplitude, frequency, cycles=args.cycles, dt_s=args.dt,
+    amplitude = _quantity(args.amplitude or "10 mm", "m", "amplitude")
+    frequency = _quantity(args.frequency or "2 Hz", "Hz", "frequency")
+    cycles = 3.0 if args.cycles is None else args.cycles
+    response = piston.sine_drive(damper, amplitude, frequency, cycles=cycles, dt_s=args.dt,
                                  command_v=args.voltage)
     loop = piston.last_cycle(response, frequency)
     values = {"max_force_N": float(loop.force.max()), "min_force_N": float(loop.force.min()),

@@ -164,13 +164,17 @@ class StudyInput:
     file: str
     line: int | None
     key_lines: dict[str, int | None] = field(default_factory=dict, compare=False)  # where each key is written
+    domain: str = "real"  # the model value's declared domain: real, positive or non-negative
 
     def marginal(self, nominal: float) -> dist.Distribution:
         """The distribution centred on ``mean`` if given, else on ``nominal`` (the variant's
         value in :attr:`unit`); LoadError at the line of the key at fault (else the input's)
-        if it is impossible, its numbers in :attr:`unit`."""
+        if it is impossible, its numbers in :attr:`unit`, or if it reaches outside the value's
+        domain (a negative mass) with a probability above :data:`OUTSIDE_DOMAIN`."""
         try:
-            return _marginal(self, nominal)
+            law = _marginal(self, nominal)
+            _check_domain(law, self.domain, "low" if "low" in self.numbers else "sigma")
+            return law
         except ParameterError as err:
             raise self._located(err) from None
 
@@ -314,7 +318,8 @@ def _input(path: str, spec: InputSpec, model: SystemModel, file: Path, lines: Li
             numbers[key] = _number(key, getattr(spec, key), prop.unit)
         except (UnitError, ParameterError) as err:
             raise LoadError(f"inputs: {path}: {key}: {err.message}", file=file, line=key_lines[key]) from None
-    return StudyInput(path, prop.unit, spec.distribution, numbers, spec.source, str(file), line, key_lines)
+    return StudyInput(path, prop.unit, spec.distribution, numbers, spec.source, str(file), line, key_lines,
+                      domain=prop.domain)
 
 
 def _check_shape(path: str, kind: str, given: set[str], file: Path, line: int | None) -> None:
@@ -441,6 +446,21 @@ def _spread(spec: StudyInput, centre: float) -> float:
     if "relative_sigma" in n:
         return float(n["relative_sigma"]) * abs(centre)  # type: ignore[arg-type]
     return float(n["relative_tolerance"]) * abs(centre) / TOLERANCE_SIGMAS  # type: ignore[arg-type]
+
+
+#: the probability of a value outside its domain that a study may not give (a normal's 6 sigma)
+OUTSIDE_DOMAIN = 1e-9
+
+
+def _check_domain(law: dist.Distribution, domain: str, element: str) -> None:
+    """ParameterError naming ``element`` when ``law`` puts more than :data:`OUTSIDE_DOMAIN` of its
+    probability below 0 for a positive or non-negative value: a sample there is no design."""
+    if domain not in ("positive", "non-negative"):
+        return
+    lowest = float(law.ppf(np.array([OUTSIDE_DOMAIN]))[0])
+    if lowest < 0.0 or (domain == "positive" and lowest == 0.0):
+        raise ParameterError(f"the distribution reaches {lowest:.6g} (its {OUTSIDE_DOMAIN:g} quantile), but the "
+                             f"value must be {domain}", element=element)
 
 
 def _marginal(spec: StudyInput, nominal: float) -> dist.Distribution:

@@ -91,3 +91,27 @@ def test_the_damper_alone_on_a_sine_drive_prints_its_loop_as_json(capsys):
 def test_bad_piston_input_is_one_error_line_and_exit_2(argv, words, capsys):
     assert main(["simulate", "--damper", "spencer", *argv]) == 2
     assert words in capsys.readouterr().err
+
+
+def _overshoot(capsys: pytest.CaptureFixture[str], *extra: str) -> float:
+    assert main(["simulate", "--damper", "bouc-wen", "--road", "step", "--duration", "2", "--json", *extra]) == 0
+    return json.loads(capsys.readouterr().out)["metrics"]["overshoot_pct"]
+
+
+def test_the_voltage_holds_the_command_on_a_road_too(capsys: pytest.CaptureFixture[str]) -> None:
+    # a review found --voltage applied on --piston only: 0, 5 and 1e6 V gave one step response
+    assert _overshoot(capsys, "--voltage", "5") > _overshoot(capsys, "--voltage", "0") + 1.0
+
+
+@pytest.mark.parametrize(("argv", "words"), [
+    (["--damper", "passive", "--road", "step", "--voltage", "5"], "takes no command voltage"),
+    (["--damper", "bouc-wen", "--road", "step", "--voltage", "-5"], "voltage: must not be negative"),
+    (["--damper", "bouc-wen", "--road", "step", "--amplitude", "5 mm"], "give --piston, not --road"),
+    (["--damper", "bouc-wen", "--piston", "sine", "--controller", "skyhook"], "give --road, not --piston"),
+    (["--damper", "bouc-wen", "--road", "step", "--controller", "skyhook", "--voltage", "2"], "a --controller"),
+    (["--damper", "bouc-wen", "--road", "step", "--plot", "fig.tmp"], "give a file ending .png"),
+])
+def test_an_option_the_run_would_ignore_or_cannot_write_is_refused_first(argv, words, capsys) -> None:
+    assert main(["simulate", *argv]) == 2
+    err = capsys.readouterr().err
+    assert words in err and err.count("\n") == 1

@@ -142,3 +142,38 @@ def test_fail_on_regression_accepts_the_failures_the_baseline_records(springmass
 def test_fail_on_regression_without_a_baseline_is_a_usage_error(springmass: Path, capsys):
     assert main(["verify", "--project", str(springmass), "--fail-on", "regression"]) == 2
     assert "--fail-on regression needs --baseline" in capsys.readouterr().err
+
+
+def test_an_output_folder_that_cannot_be_written_is_refused_before_the_run(tmp_path, monkeypatch, capsys):
+    import tempfile  # noqa: PLC0415
+
+    from mrdamper import atomic  # noqa: PLC0415
+
+    def refused(*args, **kwargs):
+        raise PermissionError(13, "Permission denied", str(tmp_path / ".verify.abcdefgh.probe"))
+
+    monkeypatch.setattr(atomic.tempfile, "mkdtemp", refused)
+    evaluated = []
+    monkeypatch.setattr("mrdamper.verify.run.verify", lambda *a, **k: evaluated.append(a))
+    assert main(["verify", "--out", str(tmp_path / "verify")]) == 2
+    assert tempfile.mkdtemp is refused and evaluated == []
+    err = capsys.readouterr().err
+    assert err == f"error: {tmp_path / 'verify'}: cannot be written: {tmp_path}: Permission denied\n"
+
+
+def test_a_file_error_names_the_target_not_its_temporary_name(tmp_path, capsys):
+    from mrdamper.cli import _os_message  # noqa: PLC0415
+
+    err = PermissionError(13, "Permission denied", str(tmp_path / ".req.dot.cqolnnpe.tmp.dot"))
+    assert _os_message(err) == f"{tmp_path / 'req.dot'}: cannot be written or read: Permission denied"
+    assert _os_message(IsADirectoryError(21, "Is a directory", "/x/.w.twyh7ema.tmp")) == (
+        "/x/w: cannot be written or read: Is a directory")
+
+
+def test_a_reader_that_stops_reading_ends_the_run_quietly(tmp_path, monkeypatch, capsys):
+    def closed(*args, **kwargs):
+        raise BrokenPipeError(32, "Broken pipe")  # what print raises once `| head` has exited
+
+    monkeypatch.setattr("mrdamper.verify.run.verify", closed)
+    assert main(["verify", "--out", str(tmp_path / "verify")]) == 141
+    assert capsys.readouterr().err == ""

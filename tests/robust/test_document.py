@@ -55,6 +55,11 @@ def _run(project: Path, out: Path, capsys: pytest.CaptureFixture) -> tuple[int, 
      "unknown key 'relative_halfwidth' (did you mean 'relative_half_width'?)\n"),
     ("  Part.x:\n    distribution: truncated-normal\n    sigma: 1 mm\n    within: -2\n    source: s\n", 7,
      "inputs: Part.x: within: Input should be greater than 0, got -2\n"),
+    # a review found these sampled (masses down to 0, or an ERROR in 6 of 16 samples): Part.y is positive
+    ("  Part.y:\n    distribution: uniform\n    low: -1 kg\n    high: 3 kg\n    source: s\n", 6,
+     "Part.y: low: the distribution reaches -1 (its 1e-09 quantile), but the value must be positive (in kg)\n"),
+    ("  Part.y:\n    distribution: normal\n    relative_sigma: 50 %\n    source: s\n", 6,
+     "Part.y: sigma: the distribution reaches -3.99781 (its 1e-09 quantile), but the value must be positive"),
 ])
 def test_a_bad_input_exits_2_naming_its_file_and_line(linear_project: Path, tmp_path: Path, write_study,
                                                       capsys: pytest.CaptureFixture, inputs: str, line: int,
