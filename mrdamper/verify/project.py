@@ -168,11 +168,13 @@ def load_project(root: Path | None = None, variant: str | None = None, *, full_r
     check of the documents and the graph that runs no solver."""
     root = (root or builtin_project()).resolve()
     if not root.is_dir():
-        raise LoadError("project folder does not exist", file=root)
+        raise LoadError("is not a folder: a project is a folder" if root.exists() else "project folder does not exist",
+                        file=root)
     module = _import_model(root)
-    # the documents' own problems first: the variants' (a generator reads the requirements' limits)
-    # and the graph's findings may follow from them
+    # the documents' own problems alone: a document that does not load leaves every reference to
+    # what it holds dangling, and those findings (with a wrong "did you mean") would bury its line
     documents, where, problems = _documents(root)
+    raise_all(problems[:MAX_PROBLEMS])
     try:  # without a model every reference would dangle
         elements, variant, applied = _build(module, root, variant, thresholds(documents), generate)
     except MrdamperError as err:

@@ -177,3 +177,35 @@ def test_a_reader_that_stops_reading_ends_the_run_quietly(tmp_path, monkeypatch,
     monkeypatch.setattr("mrdamper.verify.run.verify", closed)
     assert main(["verify", "--out", str(tmp_path / "verify")]) == 141
     assert capsys.readouterr().err == ""
+
+
+def test_a_document_that_does_not_load_is_the_only_error(springmass: Path, capsys):
+    # a review found one tab in a requirements document give 14 lines, each a reference to one of its
+    # requirements with a wrong "did you mean"
+    reqs = springmass / "requirements" / "reqs.yaml"
+    reqs.write_text(reqs.read_text() + "\t\n")
+    assert main(["check", "--project", str(springmass)]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith(f"error: {reqs}:") and "malformed YAML" in err[0], err
+
+
+def test_a_project_that_is_a_file_is_named_as_no_folder(tmp_path: Path, capsys):
+    given = tmp_path / "project.yaml"
+    given.write_text("x: 1\n")
+    assert main(["check", "--project", str(given)]) == 2
+    assert capsys.readouterr().err == f"error: {given}: is not a folder: a project is a folder\n"
+
+
+def test_a_baseline_of_another_variant_is_refused_before_anything_is_written(springmass: Path, tmp_path: Path,
+                                                                           capsys):
+    baseline = tmp_path / "baseline.json"
+    assert main(["verify", "--project", str(springmass), "--variant", "stiff", "--json",
+                 "--out", str(tmp_path / "a")]) in (0, 1)
+    baseline.write_text(capsys.readouterr().out)
+    out = tmp_path / "b"
+    assert main(["verify", "--project", str(springmass), "--variant", "soft", "--baseline", str(baseline),
+                 "--out", str(out)]) == 2
+    assert "is of variant 'stiff', this run of 'soft'" in capsys.readouterr().err and not out.exists()
+    assert main(["verify", "--project", str(springmass), "--variant", "soft", "--update-baseline",
+                 "--out", str(out)]) == 2  # stiff is the default
+    assert "writes the baseline of the default variant" in capsys.readouterr().err and not out.exists()

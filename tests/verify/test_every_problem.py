@@ -37,15 +37,17 @@ def test_three_mistakes_in_three_files_are_all_reported_by_check(builtin_copy: P
     assert variant < unknown_type < consequence and typo < consequence  # root causes first
 
 
-def test_a_requirement_document_that_does_not_load_is_named_before_the_design_that_reads_it(builtin_copy: Path,
-                                                                                            tmp_path: Path, capsys):
-    # the optimized design reads the package limit of REQ-CMP-005: the document's own error is the root cause
+def test_a_requirement_document_that_does_not_load_is_the_only_problem_named(builtin_copy: Path, tmp_path: Path,
+                                                                             capsys):
+    # the optimized design reads the package limit of REQ-CMP-005, and analyses verify the document's
+    # requirements: the document's own error is the root cause, and what follows from it is not said
+    # (a review found 14 such lines for one tab, with wrong "did you mean"s)
     _break(builtin_copy / "requirements" / "component.yaml", '"PAR-ENVELOPE.outer_diameter <= 80 mm"',
            '"PAR-ENVELOPE.outer_diameter <= 80 mmm"')
     assert main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out")]) == 2
     lines = [line for line in capsys.readouterr().err.splitlines() if line.startswith("error:")]
+    assert len(lines) == 1, lines
     assert "requirements/component.yaml:44" in lines[0] and "unknown unit 'mmm'" in lines[0]
-    assert any("generator 'optimized-geometry'" in line for line in lines[1:])
 
 
 def test_a_threshold_in_the_wrong_unit_is_named_by_the_design_that_reads_it(builtin_copy: Path, tmp_path: Path,
