@@ -148,12 +148,18 @@ def saturated_force(piston_radius: float, core_radius: float, pole_length: float
                                          (abs(circuit.link_flux_density_t[i]) for i in magnetic.STEEL_LINKS)))}
 
 
+# the design envelope of R, Rc, L, g and t: a model value at each end (model/structure.envelope_values)
+ENVELOPE = {f"{name}_{end}": f"MRDamper.Geometry.{name}_{end}" for name in GEOMETRY if name != "coil_width"
+            for end in ("min", "max")}
+
+
 def _envelope(piston_radius: float, core_radius: float, pole_length: float, gap: float,
               cylinder_thickness: float, coil_width: float, turns: float, current: float,
-              fill_factor: float) -> dict[str, float]:
+              fill_factor: float, **envelope: float) -> dict[str, float]:
     geometry = geometry_of(piston_radius, core_radius, pole_length, gap, cylinder_thickness, coil_width, turns)
-    margins = [min(getattr(geometry, name) - lo, hi - getattr(geometry, name))
-               for name, (lo, hi) in optimization.DESIGN_ENVELOPE_M.items()]
+    design = {"piston_radius": piston_radius, "core_radius": core_radius, "pole_length": pole_length, "gap": gap,
+              "cylinder_thickness": cylinder_thickness}
+    margins = [min(x - envelope[f"{name}_min"], envelope[f"{name}_max"] - x) for name, x in design.items()]
     return {"min_margin": min(margins), "outer_diameter": optimization.outer_diameter(geometry),
             "coil_current_density": optimization.coil_current_density(geometry, current, fill_factor=fill_factor)}
 
@@ -212,7 +218,8 @@ def constraints() -> list[ConstraintBlock]:
                    equation="(4.11)-(4.31) with steel and fluid on B-H curves: the reluctance network, or the "
                             "axisymmetric FEM (steel as section means)"),
         constraint("DesignEnvelope", _envelope, name="Design envelope and coil loading",
-                   inputs={**GEOMETRY_UNITS, "turns": "", "current": "A", "fill_factor": ""},
+                   inputs={**GEOMETRY_UNITS, "turns": "", "current": "A", "fill_factor": "",
+                           **{name: "m" for name in ENVELOPE}},
                    outputs={"min_margin": "m", "outer_diameter": "m", "coil_current_density": "A/m^2"},
                    equation="distance of R, Rc, L, g, t to the envelope; D = 2 (R + g + t); J = N I / (k (R - Rc) z)"),
         constraint("ForceCapacity", _margin, name="Force capacity against demand",
@@ -274,7 +281,7 @@ def usages() -> list[ConstraintUsage]:
         *_state_chain("on", {"binding": "MRDamper.Electromagnet.Coil.max_current"}),
         use("PAR-ENVELOPE", "DesignEnvelope", "MRDamper.Geometry", name="design envelope",
             turns="MRDamper.Electromagnet.Coil.turns", current="MRDamper.Electromagnet.Coil.max_current",
-            fill_factor="MRDamper.Electromagnet.Coil.fill_factor", **GEOMETRY),
+            fill_factor="MRDamper.Electromagnet.Coil.fill_factor", **ENVELOPE, **GEOMETRY),
         use("PAR-FORCE-SAT-ON", "SaturatedDamperForce", "MRDamper", name="on-state force with saturation",
             **SATURATED_FORCE_BINDINGS),
     ]

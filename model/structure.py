@@ -41,7 +41,20 @@ def _design_value(name: str, variable: str) -> ValueProperty:
     low, high = DESIGN_ENVELOPE_M[variable]
     box_low, box_high = DEFAULT_BOUNDS_M[variable]
     return value(name, "m", None, f"{symbol}; envelope {low / MM:g}-{high / MM:g} mm (thesis box "
-                 f"{box_low / MM:g}-{box_high / MM:g})", (low, high))
+                 f"{box_low / MM:g}-{box_high / MM:g}): a value outside it fails REQ-CMP-004",
+                 domain="positive")
+
+
+def envelope_values() -> list[ValueProperty]:
+    """The design envelope of R, Rc, L, g and t (``<variable>_min``, ``<variable>_max``, m): what
+    REQ-CMP-004 judges the geometry against and the optimizer searches in."""
+    found = []
+    for variable, (low, high) in DESIGN_ENVELOPE_M.items():
+        name = variable.removesuffix("_m")
+        found += [value(f"{name}_{end}", "m", bound, f"{which} end of the design envelope of {SYMBOLS[variable]} "
+                        "(docs/reproduction-design.md)", domain="positive")
+                  for end, which, bound in (("min", "lower", low), ("max", "upper", high))]
+    return found
 
 
 GEOMETRY_PATHS = {"piston_radius": "MRDamper.Geometry.Piston.radius",
@@ -142,7 +155,7 @@ def blocks() -> list[Block]:
                        value("max_flux_density", "T", 1.5, "Bmax of (4.34): MRF-132DG near saturation")]),
         _block("MRDamper.Geometry", "Damper geometry", "Piston, cylinder and the annular gap, Figure 4.1.",
                {"piston": "MRDamper.Geometry.Piston", "cylinder": "MRDamper.Geometry.Cylinder",
-                "gap": "MRDamper.Geometry.Gap"}),
+                "gap": "MRDamper.Geometry.Gap"}, envelope_values()),
         _block("MRDamper.Geometry.Piston", "Piston", "Piston with the coil in its core.",
                values=[_design_value("radius", "piston_radius_m"),
                        _design_value("core_radius", "core_radius_m"),

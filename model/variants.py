@@ -19,8 +19,10 @@ from pathlib import Path
 
 from mrdamper.solvers import optimization, robust_design, spring
 from mrdamper.solvers.design_limits import DesignLimits
+from mrdamper.solvers.geometry import DESIGN_VARIABLES
 from mrdamper.sysml.disk_cache import EvaluationCache, project_cache_folder, source_digest
 
+from .damper_design import ENVELOPE
 from .design_tolerances import study_tolerances
 from .structure import GEOMETRY_PATHS
 
@@ -49,6 +51,8 @@ def design_targets(read: ModelValue) -> tuple[tuple[float, float], float]:
     return forces, v["velocity"]
 
 
+#: the envelope's variables in the order of DesignLimits.envelope_m (geometry.DESIGN_VARIABLES, without "_m")
+ENVELOPE_ORDER = tuple(variable.removesuffix("_m") for variable in DESIGN_VARIABLES)
 #: what a design must keep (a field of DesignLimits): the model value or requirement (its threshold) and the unit
 LIMIT_VALUES = {"max_current_a": ("MRDamper.Electromagnet.Coil.max_current", "A"),
                 "max_gap_flux_density_t": ("REQ-CMP-002", "T"),
@@ -61,8 +65,11 @@ LIMIT_VALUES = {"max_current_a": ("MRDamper.Electromagnet.Coil.max_current", "A"
 def design_limits(read: ModelValue) -> DesignLimits:
     """The limits of the design: the coil's full current and the thresholds of the requirements
     on the gap and steel flux densities, the package diameter and the coil current density (with
-    the coil's fill factor, which that density is computed with)."""
-    return DesignLimits(**{name: read(path, unit) for name, (path, unit) in LIMIT_VALUES.items()})
+    the coil's fill factor, which that density is computed with), and the design envelope."""
+    envelope = tuple((read(ENVELOPE[f"{name}_min"], "m"), read(ENVELOPE[f"{name}_max"], "m"))
+                     for name in ENVELOPE_ORDER)
+    return DesignLimits(**{name: read(path, unit) for name, (path, unit) in LIMIT_VALUES.items()},
+                        envelope_m=envelope)
 
 
 def _cached(name: str, inputs: object, compute: Callable[[], dict[str, float]]) -> dict[str, float]:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, valve
 from mrdamper.solvers.checks import positive
-from mrdamper.solvers.geometry import MM
+from mrdamper.solvers.geometry import DESIGN_VARIABLES, MM
 
 #: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
 COIL_FILL_FACTOR = 0.6
@@ -45,6 +45,9 @@ class DesignLimits:
     max_outer_diameter_m: float = MAX_OUTER_DIAMETER_M
     #: k of the current density N I / (k (R - Rc) z): the copper's share of the coil window
     coil_fill_factor: float = COIL_FILL_FACTOR
+    #: (low, high) of R, Rc, L, g and t in m (geometry.DESIGN_VARIABLES' order): the envelope the
+    #: design is searched in (None: optimization.DESIGN_ENVELOPE_M)
+    envelope_m: tuple[tuple[float, float], ...] | None = None
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
@@ -55,6 +58,10 @@ class DesignLimits:
             positive(name, getattr(self, name))
         if not 0.0 < self.coil_fill_factor <= 1.0:
             raise ParameterError(f"must be in (0, 1], got {self.coil_fill_factor!r}", element="coil_fill_factor")
+        box = self.envelope_m
+        if box is not None and (len(box) != len(DESIGN_VARIABLES) or not all(0.0 < lo < hi for lo, hi in box)):
+            raise ParameterError(f"must be {len(DESIGN_VARIABLES)} bands 0 < low < high (m) of "
+                                 f"{', '.join(DESIGN_VARIABLES)}, got {box!r}", element="envelope_m")
 
 
 DEFAULT_LIMITS = DesignLimits()

@@ -184,8 +184,8 @@ def saturation_aware_problem(
     velocity_m_per_s: float = valve.DESIGN_VELOCITY_M_PER_S,
     limits: DesignLimits = DEFAULT_LIMITS,
 ) -> DesignProblem:
-    """(4.33)-(4.34) plus steel <= 1.5 T and the coil fit, nonlinear circuit; over
-    :data:`DESIGN_ENVELOPE_M` unless ``bounds`` is given (e.g. the thesis box).
+    """(4.33)-(4.34) plus steel <= 1.5 T and the coil fit, nonlinear circuit; over ``bounds`` if
+    given (e.g. the thesis box), else ``limits.envelope_m``, else :data:`DESIGN_ENVELOPE_M`.
 
     ``force_range_n`` (N) is the off-state minimum (the 5 % tolerance above it is the cap) and
     the on-state minimum at ``velocity_m_per_s`` (m/s); by default the damping ratios 0.25 and
@@ -194,13 +194,16 @@ def saturation_aware_problem(
     (826/2150 N, which give that corner 0.215/0.56). The model passes its own values. The coil
     width z is a variable of the search too, within :data:`COIL_WIDTH_ENVELOPE_M` (the turns
     stay the calibrated N; the current density constraint holds them to the window). ``limits``
-    are the coil current, flux densities, current density and package the design must keep.
+    are the coil current, flux densities, current density, package and envelope the design must
+    keep.
     """
     low, high = spring.realised_force_range(velocity_m_per_s) if force_range_n is None else force_range_n
     positive("off-state force", low)
     positive("on-state force", high)
+    given = limits.envelope_m
+    envelope = DESIGN_ENVELOPE_M if given is None else dict(zip(DESIGN_VARIABLES, given, strict=True))
     return DesignProblem(
-        bounds=dict(DESIGN_ENVELOPE_M if bounds is None else bounds),
+        bounds=dict(envelope if bounds is None else bounds),
         velocity_m_per_s=velocity_m_per_s,
         max_current_a=limits.max_current_a,
         min_off_state_force_n=low,

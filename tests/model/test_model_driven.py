@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import math
 
 import pytest
@@ -96,13 +97,32 @@ def test_a_variant_written_only_in_yaml_verifies(builtin_copy):
             == reference.evaluation.values["PAR-FORCE-SAT-ON.force"].value)
 
 
-def test_a_variant_value_outside_its_envelope_names_the_variant_file_and_line(builtin_copy, tmp_path, capsys):
+def test_a_variant_value_outside_the_envelope_fails_req_cmp_004_by_its_distance(builtin_copy, tmp_path, capsys):
+    # a review found REQ-CMP-004 unable to fail: the values' bounds refused such a variant at load (exit 2)
     root = builtin_copy
     path = root / "variants" / "thesis.yaml"
-    path.write_text(path.read_text().replace("{value: 1.3 mm,", "{value: 5 mm,"))
-    code = main(["verify", "--project", str(root), "--variant", "thesis", "--out", str(tmp_path / "out")])
-    err = capsys.readouterr().err
-    assert code == 2 and "outside its envelope" in err and f"{path}:" in err
+    path.write_text(path.read_text().replace("{value: 1.3 mm,", "{value: 2.5 mm,"))
+    code = main(["verify", "--project", str(root), "--variant", "thesis", "--json", "--out", str(tmp_path / "out")])
+    rows = {row["id"]: row for row in json.loads(capsys.readouterr().out)["requirements"]}
+    assert code == 1 and rows["REQ-CMP-004"]["status"] == "FAIL"
+    assert rows["REQ-CMP-004"]["value"] == pytest.approx(-0.5, rel=1e-9)  # mm: 0.5 mm beyond the 2 mm gap
+
+
+def test_the_envelope_is_the_model_s_for_the_verdict_and_the_optimizer():
+    from model.variants import LIMIT_VALUES, design_limits  # noqa: PLC0415
+
+    model = load_project(None, "thesis").model
+    narrower = Evaluator().evaluate(model, {"MRDamper.Geometry.gap_max": 1.2e-3}).values
+    assert narrower["PAR-ENVELOPE.min_margin"].value == pytest.approx(1.2e-3 - 1.3e-3, rel=1e-9)
+    paths = [path for path, _ in LIMIT_VALUES.values()]
+    limits = dict(zip(paths, (2.0, 1.5, 1.5, 0.08, 12e6, 0.6), strict=True))
+
+    def read(path: str, unit: str) -> float:  # the model's values and the requirements' thresholds, in SI
+        if path == "MRDamper.Geometry.gap_max":
+            return 1.2e-3
+        return limits[path] if path in limits else model.element(path).default
+
+    assert design_limits(read).envelope_m[3] == (0.8e-3, 1.2e-3)  # (low, high) of g, the fourth variable
 
 
 @pytest.mark.parametrize("setting", ["Controller.lag", "Controller.max_current", "Controller.skyhook_damping"])
