@@ -44,7 +44,7 @@ from mrdamper.errors import (
 )
 from mrdamper.robust import distributions as dist
 from mrdamper.robust.sampling import PLANS, correlation_factor, sobol_base
-from mrdamper.sysml.assembly import did_you_mean
+from mrdamper.sysml.names import did_you_mean
 from mrdamper.sysml.elements import Requirement, Strict, ValueProperty
 from mrdamper.sysml.graph import SystemModel
 from mrdamper.sysml.units import convert, difference_unit, has_offset, is_finite_number, parse_quantity
@@ -268,7 +268,9 @@ def study_path(root: Path) -> Path:
 def load_study(path: Path, model: SystemModel) -> Study:
     """Load and check a study against the model; every problem at once, each with file:line."""
     if not path.is_file():
-        raise LoadError("no robustness study here (write robustness/default.yaml or pass --study)", file=path)
+        given = path.name != DEFAULT_STUDY or path.parent.name != STUDY_FOLDER  # --study named it
+        raise LoadError(("is a folder, not a study file" if path.is_dir() else "no such study file") if given else
+                        "no robustness study here (write robustness/default.yaml or pass --study)", file=path)
     doc, lines = load_document(path, StudyDocument)
     problems: list[MrdamperError] = []
     inputs = []

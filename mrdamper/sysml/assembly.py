@@ -7,7 +7,6 @@ derive links, ...) becomes a typed edge; duplicates and dangling references beco
 
 from __future__ import annotations
 
-import difflib
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
@@ -27,6 +26,7 @@ from mrdamper.sysml.elements import (
     ValueProperty,
 )
 from mrdamper.sysml.graph import DanglingReferenceError, DuplicateIdError, SystemModel
+from mrdamper.sysml.names import did_you_mean
 
 
 @dataclass(frozen=True)
@@ -137,10 +137,6 @@ class AssemblyIssue:
     field: str = ""
 
 
-def did_you_mean(name: str, known: Iterable[str]) -> str:
-    """`` (did you mean 'X'?)`` for the closest known id, or an empty string."""
-    close = difflib.get_close_matches(name, [str(k) for k in known], n=1, cutoff=0.75)
-    return f" (did you mean {close[0]!r}?)" if close else ""
 
 
 def assemble(name: str, elements: Iterable[Element]) -> tuple[SystemModel, list[AssemblyIssue]]:

@@ -15,7 +15,8 @@ import networkx as nx
 
 from mrdamper.errors import ModelError, MrdamperError
 from mrdamper.sysml import domains
-from mrdamper.sysml.assembly import AssemblyIssue, did_you_mean
+from mrdamper.sysml.assembly import AssemblyIssue
+from mrdamper.sysml.names import did_you_mean
 from mrdamper.sysml.elements import (
     AnalysisCase,
     Block,

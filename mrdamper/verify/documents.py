@@ -28,7 +28,7 @@ from pydantic import BaseModel, Field, ValidationError, field_validator
 
 from mrdamper.errors import LoadError, MrdamperError, raise_all
 from mrdamper.sysml import criteria
-from mrdamper.sysml.assembly import did_you_mean
+from mrdamper.sysml.names import did_you_mean
 from mrdamper.sysml.elements import (
     AnalysisCase,
     Binding,

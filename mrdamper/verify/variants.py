@@ -32,7 +32,7 @@ from pathlib import Path
 from pydantic import Field, ValidationError
 
 from mrdamper.errors import LoadError, MrdamperError, UnitError, raise_all
-from mrdamper.sysml.assembly import did_you_mean
+from mrdamper.sysml.names import did_you_mean
 from mrdamper.sysml.elements import Block, Element, Requirement, Strict, ValueProperty
 from mrdamper.sysml.units import constant_value, convert
 from mrdamper.verify.documents import load_document

@@ -209,3 +209,22 @@ def test_a_baseline_of_another_variant_is_refused_before_anything_is_written(spr
     assert main(["verify", "--project", str(springmass), "--variant", "soft", "--update-baseline",
                  "--out", str(out)]) == 2  # stiff is the default
     assert "writes the baseline of the default variant" in capsys.readouterr().err and not out.exists()
+
+
+def test_a_verdict_with_no_finite_value_says_why_in_the_tree(springmass: Path):
+    # a review found REQ-DMP-005 of the thesis variant shown FAIL with empty value and margin: the reason
+    # (+inf, the force never reached) was only in the JSON and CSV, since the requirement has a child
+    from mrdamper.export.terminal import requirement_tree  # noqa: PLC0415
+    from mrdamper.verify.project import load_project  # noqa: PLC0415
+    from mrdamper.verify.verdicts import Status, Verdict  # noqa: PLC0415
+
+    model = load_project(springmass).model
+    why = "PAR-FREQ.frequency is +inf (not reached within the run)"
+    verdicts = [Verdict("REQ-T-000", "", "", "stakeholder", Status.FAIL, children=["REQ-T-001"]),
+                Verdict("REQ-T-001", "", "", "system", Status.FAIL, unit="Hz", comparator=">=", threshold=1.5,
+                        criterion="PAR-FREQ.frequency >= 1.5 Hz", message=why, children=["REQ-T-002"]),
+                Verdict("REQ-T-002", "", "", "system", Status.PASS, value=4.0, unit="cm", message="unused")]
+    lines = requirement_tree(model, verdicts)
+    assert [line.strip() for line in lines].count(why) == 1
+    assert lines[lines.index(next(line for line in lines if "REQ-T-001" in line)) + 1].strip() == why
+    assert not any("unused" in line for line in lines)

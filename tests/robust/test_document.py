@@ -130,6 +130,10 @@ def test_a_missing_study_and_a_malformed_one_exit_2(linear_project: Path, tmp_pa
     (linear_project / "robustness" / "default.yaml").unlink()
     code, errors = _run(linear_project, tmp_path / "out", capsys)
     assert code == 2 and "no robustness study here" in errors[0]
+    for named, words in ((tmp_path / "nope.yaml", "no such study file"), (tmp_path, "is a folder, not a study file")):
+        code = main(["robust", "--project", str(linear_project), "--study", str(named), "--scheduler", "serial",
+                     "--out", str(tmp_path / "out")])
+        assert code == 2 and capsys.readouterr().err == f"error: {named}: {words}\n"  # --study named it
     path = write_study(linear_project, "study: bad\nplan: [unclosed\n")
     code, errors = _run(linear_project, tmp_path / "out", capsys)
     assert code == 2 and errors[0].startswith(f"error: {path}:") and "malformed YAML" in errors[0]

@@ -57,3 +57,12 @@ def test_asking_for_an_unknown_element_names_it():
     model, _ = assemble("car", _car())
     with pytest.raises(ModelError, match="Car.Nothing"):
         model.element("Car.Nothing")
+
+
+def test_a_misspelt_path_gets_the_closest_id_as_it_is_written():
+    model, _ = assemble("car", _car())
+    assert model.resolve("car.wheel.force_in") == "Car.Wheel.force_in"
+    with pytest.raises(ModelError, match=r"of that name \(did you mean 'Car.Wheel.force_in'\?\)"):
+        model.resolve("car.wheel.forse_in")
+    with pytest.raises(ModelError, match=r"of that name$"):
+        model.resolve("Truck.Axle")

@@ -82,7 +82,10 @@ def tree_rows(model: SystemModel, verdicts: list[Verdict]) -> list[TreeRow]:
     rows = []
     for depth, rid in walk({v.id: v.children for v in verdicts}):
         verdict = by_id[rid]
-        explained = verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and not verdict.children
+        # an error, a missing verification or an own criterion with no finite value (a current never
+        # reached) says why
+        explained = ((verdict.status in (Status.ERROR, Status.NOT_VERIFIED) and not verdict.children)
+                     or (verdict.value is None and bool(verdict.criterion) and bool(verdict.message)))
         rows.append(TreeRow(depth, rid, verdict.status, _name(model, rid), _value(verdict),
                             accepted(model, verdict), margin_text(verdict), verdict.message if explained else ""))
     return rows

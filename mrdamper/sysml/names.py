@@ -1,0 +1,21 @@
+"""The hint a message gives for a misspelt name: one home, so every loader and lookup suggests alike."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+
+def closest(name: str, known: Iterable[str]) -> str | None:
+    """The known name closest to ``name`` (difflib ratio at least 0.75), or None."""
+    close = difflib.get_close_matches(name, [str(k) for k in known], n=1, cutoff=0.75)
+    return close[0] if close else None
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """`` (did you mean 'X'?)`` for the closest known id, or an empty string."""
+    close = closest(name, known)
+    return f" (did you mean {close!r}?)" if close else ""
+
+
+__all__ = ["closest", "did_you_mean"]
