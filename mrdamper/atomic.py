@@ -13,8 +13,8 @@ import shutil
 import signal
 import tempfile
 import threading
-from collections.abc import Callable, Iterator
-from contextlib import contextmanager
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -88,6 +88,16 @@ def write_text(target: str | Path, text: str) -> Path:
     with atomic_path(target) as tmp:
         tmp.write_text(text, encoding="utf-8", newline="\n")
     return Path(target)
+
+
+def write_texts(texts: Mapping[Path, str]) -> list[Path]:
+    """Write each text (UTF-8, ``\\n`` newlines) to its target, all or none: every one is written
+    beside its target first, and only then are they renamed onto theirs (a failure while writing
+    leaves every target as it was)."""
+    with ExitStack() as renames:  # unwound in reverse: each temporary file renamed onto its target
+        for target, text in texts.items():
+            renames.enter_context(atomic_path(target)).write_text(text, encoding="utf-8", newline="\n")
+    return list(texts)
 
 
 def write_bytes(target: str | Path, data: bytes) -> Path:

@@ -384,10 +384,13 @@ def to_yaml(document: ImportedDocument, source: Path) -> str:
 
 def write_documents(documents: list[ImportedDocument], source: Path, folder: Path, *,
                     overwrite: bool = False) -> list[Path]:
-    """Write every document into ``folder`` (atomically each); refuses to replace a file unless ``overwrite``."""
+    """Write every document into ``folder``, all or none; refuses to replace a file unless ``overwrite``,
+    and a folder in any case."""
     targets = [Path(folder) / d.file_name for d in documents]
+    folders = [t for t in targets if t.is_dir()]
+    if folders:
+        raise LoadError("is a folder; the document of that name cannot be written there", file=folders[0])
     existing = [t for t in targets if t.exists()]
     if existing and not overwrite:
-        raise LoadError(f"{existing[0]} exists; give --force to replace it", file=existing[0])
-    texts = [to_yaml(d, Path(source)) for d in documents]
-    return [atomic.write_text(target, text) for target, text in zip(targets, texts, strict=True)]
+        raise LoadError("exists; give --force to replace it", file=existing[0])
+    return atomic.write_texts({t: to_yaml(d, Path(source)) for t, d in zip(targets, documents, strict=True)})

@@ -162,3 +162,13 @@ def test_an_existing_document_is_kept_unless_forced(tmp_path, capsys):
     assert target.read_text() == "keep me\n"
     assert main(["import", "reqif", str(source), "--out", str(target.parent), "--force"]) == 0
     assert "SR-1" in target.read_text()
+
+
+def test_a_folder_named_as_a_document_is_refused_before_any_document_is_written(builtin_model, exported, tmp_path,
+                                                                                capsys):
+    # a review found stakeholder.yaml written before system.yaml, a folder, failed as an internal error
+    out = tmp_path / "req"
+    (out / "system.yaml").mkdir(parents=True)
+    message = _refused(["import", "reqif", str(exported), "--out", str(out), "--force"], capsys)
+    assert message == f"error: {out / 'system.yaml'}: is a folder; the document of that name cannot be written there"
+    assert [p.name for p in out.iterdir()] == ["system.yaml"]

@@ -340,3 +340,14 @@ def test_a_signal_pending_as_a_window_opens_leaves_the_previous_handler(monkeypa
     monkeypatch.undo()
     assert signal.getsignal(sent) is previous
     assert len(calls) == 3  # the window's handler taken on the second try, then the previous put back
+
+
+def test_several_texts_are_written_all_or_none(tmp_path: Path):
+    first, blocked = tmp_path / "a.yaml", tmp_path / "file" / "b.yaml"
+    (tmp_path / "file").write_text("not a folder")
+    first.write_text("old")
+    with pytest.raises(OSError):
+        atomic.write_texts({first: "new", blocked: "new"})
+    assert first.read_text() == "old" and sorted(p.name for p in tmp_path.iterdir()) == ["a.yaml", "file"]
+    assert atomic.write_texts({first: "new", tmp_path / "c.yaml": "c"}) == [first, tmp_path / "c.yaml"]
+    assert first.read_text() == "new" and (tmp_path / "c.yaml").read_text() == "c"
