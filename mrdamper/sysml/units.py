@@ -54,12 +54,16 @@ def parse_quantity(text: str) -> pint.Quantity:
 def constant_value(raw: str | float, unit: str | None) -> float | str:
     """A constant as written (``'10 s'``, ``0.5``, ``'step'``) in ``unit``; a text when ``unit`` is None.
 
-    A bare number is taken in ``unit``; UnitError, its message starting with the constant as
-    written, for a text that is not a quantity or a unit of another dimension.
+    A bare number is taken as is only for a dimensionless ``unit`` (a unit is asked for otherwise:
+    ``0.0013`` for a value in m was read as 1.3 mm, ``1.3`` as 1.3 m); UnitError, its message
+    starting with the constant as written, for a bare number of a dimensional value, a text that
+    is not a quantity or a unit of another dimension.
     """
     if unit is None:
         return str(raw)
     if isinstance(raw, int | float) and not isinstance(raw, bool):
+        if not parse_unit(unit).dimensionless:
+            raise UnitError(f"{raw!r} has no unit; write it with one (e.g. '{raw:g} {unit}')")
         return float(raw)
     try:
         q = parse_quantity(str(raw))

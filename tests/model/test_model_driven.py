@@ -246,3 +246,18 @@ def test_the_coil_s_fill_factor_sets_its_current_density():
     base = evaluator.evaluate(model).values[density].value
     thinner = evaluator.evaluate(model, {"MRDamper.Electromagnet.Coil.fill_factor": 0.5}).values[density].value
     assert thinner == pytest.approx(base * 0.6 / 0.5, rel=1e-12)  # N I / (k (R - Rc) z)
+
+
+@pytest.mark.parametrize(("raw", "words"), [("0.0013", "0.0013 has no unit; write it with one (e.g. '0.0013 m')"),
+                                            ("1.3 mm", None)])
+def test_a_number_of_a_dimensional_value_takes_its_unit(builtin_copy, tmp_path, capsys, raw, words):
+    # a review found 0.0013 read as 1.3 mm (and 1.3 as 1.3 m) where a robustness study asks for the unit
+    path = builtin_copy / "variants" / "bare.yaml"
+    path.write_text(f"variant: bare\nextends: thesis\nvalues:\n  MRDamper.Geometry.Gap.thickness: {{value: {raw}, "
+                    "source: s}\n")
+    code = main(["check", "--project", str(builtin_copy), "--variant", "bare"])
+    err = capsys.readouterr().err
+    if words is None:
+        assert code == 0, err
+    else:
+        assert code == 2 and err == f"error: {path}:4: MRDamper.Geometry.Gap.thickness: {words}\n"
