@@ -31,10 +31,19 @@ def _realised_damping(force_off: float, force_on: float, velocity: float, stiffn
 
 def _current_for_force(required_force: float, velocity: float, viscosity: float, yield_scale: float,
                        rod_radius: float, steel_permeability: float, steel_polarization: float,
-                       volume_fraction: float, **geometry: float) -> dict[str, float]:
+                       volume_fraction: float, magnetics: str, **geometry: float) -> dict[str, float]:
     steel, fluid = materials_of(viscosity, yield_scale, steel_permeability, steel_polarization, volume_fraction)
     design = geometry_of(**geometry, rod_radius=rod_radius)
-    return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid, steel=steel)}
+    if magnetics != "fem":
+        return {"current": valve.current_for_force(design, required_force, velocity, fluid=fluid, steel=steel)}
+    from mrdamper.solvers.fem import MAX_CURRENT_A, solve_axisymmetric  # noqa: PLC0415 - scikit-fem only when chosen
+
+    def total(current: float) -> float:
+        return solve_axisymmetric(design, current, steel=steel, fluid=fluid, velocity_m_per_s=velocity,
+                                  check_convergence=False).force_on_n
+
+    # the field solution's range ends at its 2 A: a force it does not reach there is +inf, a FAIL of <= 2 A
+    return {"current": valve.current_reaching(total, required_force, max_current_a=MAX_CURRENT_A)}
 
 
 def _designed_damper_law(force_off: float, force_full: float, velocity: float, current: float,
@@ -55,9 +64,11 @@ def constraints() -> list[ConstraintBlock]:
                    equation="zeta = (F / v) / (2 sqrt(K_s M_s)); thesis reading zeta = F / F_max (4.6)-(4.7)"),
         constraint("CurrentForForce", _current_for_force, name="Coil current for the required force",
                    inputs={"required_force": "N", "velocity": "m/s", "viscosity": "Pa*s", "yield_scale": "",
-                           "rod_radius": "m", **GEOMETRY_UNITS, "turns": "", **MATERIAL_UNITS},
+                           "rod_radius": "m", **GEOMETRY_UNITS, "turns": "", **MATERIAL_UNITS,
+                           "magnetics": text_input("magnetics", MAGNETICS)},
                    outputs={"current": "A"},
-                   equation="smallest I with F_total(I, v) >= F_required, B-H circuit (4.11)-(4.31)"),
+                   equation="smallest I with F_total(I, v) >= F_required, B-H circuit (4.11)-(4.31): the "
+                            "reluctance network, or the axisymmetric FEM (up to its 2 A)"),
         constraint("DesignedDamperLaw", _designed_damper_law, name="Force law of the designed damper",
                    inputs={"force_off": "N", "force_full": "N", **GEOMETRY_UNITS, "turns": "", "rod_radius": "m",
                            "viscosity": "Pa*s", "yield_scale": "", "current": "A", "velocity": "m/s",
@@ -80,7 +91,8 @@ def usages() -> list[ConstraintUsage]:
             name="coil current for the required on-state force", required_force="PAR-REQUIRED-FORCE.force_on",
             velocity="MRDamper.design_velocity", viscosity="MRDamper.Fluid.viscosity",
             yield_scale="MRDamper.Fluid.yield_scale", rod_radius="MRDamper.Geometry.Piston.rod_radius",
-            turns="MRDamper.Electromagnet.Coil.turns", **MATERIAL_BINDINGS, **GEOMETRY),
+            turns="MRDamper.Electromagnet.Coil.turns", magnetics="MRDamper.Electromagnet.magnetics",
+            **MATERIAL_BINDINGS, **GEOMETRY),
         use("PAR-DESIGNED-DAMPER", "DesignedDamperLaw", "MRDamper", name="force law of the designed damper",
             force_off="PAR-FORCE-OFF.force", force_full="PAR-FORCE-SAT-ON.force", **SATURATED_FORCE_BINDINGS),
     ]

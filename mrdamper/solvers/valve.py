@@ -14,6 +14,7 @@ Readings of thesis slips (THESIS-NOTES):
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from scipy import optimize
@@ -161,14 +162,24 @@ def current_for_force(
     (what bisection to ``tolerance_a`` guarantees), in about half its force evaluations.
     ``steel`` is the B-H curve of the nonlinear circuit (see :func:`damper_force`).
     """
+    def total(current_a: float) -> float:
+        return damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model,
+                            steel=steel).total_n
+
+    return current_reaching(total, force_n, max_current_a=max_current_a, tolerance_a=tolerance_a)
+
+
+def current_reaching(total_force: Callable[[float], float], force_n: float, *,
+                     max_current_a: float = CURRENT_CHECK_LIMIT_A, tolerance_a: float = 1e-6) -> float:
+    """The smallest current (A) at which ``total_force(current)`` (N, rising with the current: the
+    reluctance network's or a field solution's) reaches ``force_n`` (N), as :func:`current_for_force`
+    says: 0 when the force at 0 A does, +inf when not even ``max_current_a`` does."""
     positive("force_n", force_n)
     in_range("max_current_a", max_current_a, 0.0, CURRENT_CHECK_LIMIT_A, "A")
     in_range("tolerance_a", tolerance_a, 1e-12, CURRENT_CHECK_LIMIT_A, "A")  # finer meets brentq's own rtol
 
     def shortfall(current_a: float) -> float:
-        force = damper_force(geometry, current_a, velocity_m_per_s, fluid=fluid, magnetic_model=magnetic_model,
-                             steel=steel)
-        return force.total_n - force_n
+        return total_force(current_a) - force_n
 
     ends = {0.0: shortfall(0.0)}
     if ends[0.0] >= 0.0:

@@ -148,3 +148,31 @@ def test_an_unknown_magnetics_choice_is_bad_input(builtin_copy, tmp_path, capsys
     assert main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert "femm" in err and "optimized.yaml" in err
+
+
+def test_with_the_field_solution_chosen_the_current_for_the_force_is_the_field_solution_s():
+    # a review found REQ-DMP-005 on the reluctance network whatever MRDamper.Electromagnet.magnetics said
+    from mrdamper.sysml.evaluator import Evaluator  # noqa: PLC0415
+
+    from model.damper_design import geometry_of, materials_of  # noqa: PLC0415
+    from model.structure import GEOMETRY_PATHS  # noqa: PLC0415
+
+    model = load_project(None, "optimized").model
+    values = Evaluator().evaluate(model, {"MRDamper.Electromagnet.magnetics": "fem"}).values
+    current = values["PAR-CURRENT-FOR-FORCE.current"].value
+    network = Evaluator().evaluate(model).values["PAR-CURRENT-FOR-FORCE.current"].value
+    required = values["PAR-REQUIRED-FORCE.force_on"].value
+
+    def value(path: str) -> float:
+        return values[path].value if path in values else model.element(path).default
+
+    paths = {**GEOMETRY_PATHS, "turns": "MRDamper.Electromagnet.Coil.turns"}
+    geometry = geometry_of(**{name: value(path) for name, path in paths.items()})
+    steel, fluid = materials_of(value("MRDamper.Fluid.viscosity"), value("MRDamper.Fluid.yield_scale"), 1600.0, 2.0,
+                                0.32)
+
+    def field_force(amperes: float) -> float:
+        return solve_axisymmetric(geometry, amperes, steel=steel, fluid=fluid, check_convergence=False).force_on_n
+
+    assert current != network and abs(current / network - 1.0) < 0.01
+    assert field_force(current) >= required > field_force(current - 1e-6)
