@@ -12,7 +12,8 @@ from collections import defaultdict
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from mrdamper.solvers import linearize, metrics, quarter_car
+from mrdamper.errors import ParameterError
+from mrdamper.solvers import linearize, metrics, quarter_car, roads
 from mrdamper.solvers.car import QuarterCarParams
 from mrdamper.solvers.dampers import Damper
 from mrdamper.solvers.semi_active import bouc_wen_numbers
@@ -122,11 +123,23 @@ def _relative_difference(reference: float, value: float) -> dict[str, float]:
             "agreement_pct": 100.0 * min(abs(value), abs(reference)) / max(abs(value), abs(reference))}
 
 
-def _analytical_demand(step_height: float, damper: dict[str, float | str], duration: float, dt: float,
+def _analytical_demand(road: dict[str, float | str], damper: dict[str, float | str], duration: float, dt: float,
                        **car: float) -> dict[str, float]:
+    step = make_road(road)  # the road the simulated demand drives over: its height, jump and time
+    if not isinstance(step, roads.StepRoad):
+        raise ParameterError(f"the analytical demand is the response to a step road, not {road['kind']!r}",
+                             element="road")
+    if step.jump_treatment == "none":
+        raise ParameterError("the analytical demand takes the step's tire-damping impulse (impulse) or a ramp; "
+                             "'none' drops the impulse, which the closed form does not", element="jump_treatment")
+    rise = step.ramp_rise_time_s if step.jump_treatment == "ramp" else 0.0
+    if not step.step_time_s < duration:
+        raise ParameterError(f"the step at {step.step_time_s:g} s must come before the end of the run "
+                             f"({duration:g} s)", element="step_time")
     force, time = linearize.linear_step_force(car_params(**car), bouc_wen_numbers(make_damper(damper)),
-                                              step_m=step_height, duration_s=duration, dt_s=dt)
-    return {"peak_force": force, "peak_force_time": time}
+                                              step_m=float(step.height_m), rise_time_s=rise,
+                                              duration_s=duration - step.step_time_s, dt_s=dt)
+    return {"peak_force": force, "peak_force_time": time + step.step_time_s}
 
 
 def _tire_contact(sprung_mass: float, unsprung_mass: float, tire_stiffness: float,
@@ -153,9 +166,10 @@ def constraints() -> list[ConstraintBlock]:
                      equation="100 (baseline - candidate) / |baseline|  (Tables 8.1, 8.4)")
           for suffix, unit in IMPROVEMENT_UNITS.items()),
         constraint("AnalyticalDemand", _analytical_demand, name="Linear (analytical) damper force demand",
-                   inputs={"step_height": "m", "damper": block_input("damper"), **SIMULATION, **CAR_INPUTS},
+                   inputs={"road": block_input("road"), "damper": block_input("damper"), **SIMULATION,
+                           **CAR_INPUTS},
                    outputs={"peak_force": "N", "peak_force_time": "s"},
-                   defaults={**CAR_BINDINGS, "step_height": "Road.Step.height", "damper": MR_DAMPER},
+                   defaults={**CAR_BINDINGS, "road": "Road.Step", "damper": MR_DAMPER},
                    requires=("dt < duration",),
                    equation="exact response of the linearized Bouc-Wen quarter car to the step (Table 8.3)"),
         constraint("TireContact", _tire_contact, name="Tire contact margin",

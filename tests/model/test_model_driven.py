@@ -261,3 +261,17 @@ def test_a_number_of_a_dimensional_value_takes_its_unit(builtin_copy, tmp_path, 
         assert code == 0, err
     else:
         assert code == 2 and err == f"error: {path}:4: MRDamper.Geometry.Gap.thickness: {words}\n"
+
+
+def test_the_analytical_demand_drives_over_the_step_the_simulation_drives_over():
+    # a review found it read the step's height alone: a ramp or a later step moved only the simulated side
+    model = load_project(None, "optimized").model
+    evaluator = Evaluator()
+    base = evaluator.evaluate(model).values
+    moved = evaluator.evaluate(model, {"Road.Step.jump_treatment": "ramp", "Road.Step.step_time": 1.0}).values
+    for values in (base, moved):
+        assert values["AN-DEMAND-LINEAR.peak_force_time"].value == pytest.approx(
+            values["AN-OL-STEP-BW.peak_force_time"].value, abs=1.5e-3)
+    assert moved["AN-DEMAND-LINEAR.peak_force_time"].value == pytest.approx(
+        base["AN-DEMAND-LINEAR.peak_force_time"].value + 1.005, abs=1.5e-3)  # 1 s later, the ramp's 10 ms half
+    assert moved["AN-DEMAND-LINEAR.peak_force"].value != base["AN-DEMAND-LINEAR.peak_force"].value
