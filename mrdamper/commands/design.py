@@ -57,8 +57,12 @@ def load_geometry_file(path: Path) -> DamperGeometry:
     thesis = thesis_geometry()
     try:
         return thesis.replace(**values)
-    except ParameterError as exc:
-        raise ParameterError(exc.message, file=path, element=exc.element) from exc
+    except ParameterError as exc:  # named by the key and line it is written on, when one is
+        key = {field: key for key, field in _LENGTH_KEYS.items()}.get(exc.element or "", exc.element or "")
+        written = key in data
+        raise ParameterError(f"{key}: {exc.message}" if written else exc.message, file=path,
+                             line=lines.line_of((key,)) if written else None,
+                             element=None if written else exc.element) from exc
 
 
 def _geometry(choice: str) -> DamperGeometry:

@@ -164,3 +164,11 @@ def test_magnetics_fem_plot_adds_the_field_plot(capsys, tmp_path):
     assert field.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fem_field.png", "fig4_2_sensitivity_0A.png",
                                                           "fig4_3_sensitivity_2A.png", "fig4_4_force_current.png"]
+
+
+def test_an_impossible_geometry_value_names_its_key_and_line(capsys, tmp_path):
+    # a review found 'geo.yaml: gap_m: must be positive' with no line, where an unknown key had one
+    path = tmp_path / "geo.yaml"
+    path.write_text("piston_radius: 20 mm\ngap: 0 mm\n")
+    code, _, err = run(capsys, "--geometry", str(path))
+    assert code == 2 and err == f"error: {path}:2: gap: must be positive, got 0.0\n"
