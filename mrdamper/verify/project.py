@@ -80,6 +80,10 @@ def _import_model(root: Path) -> ModuleType:
     except MrdamperError:
         del sys.modules[name]
         raise
+    except SyntaxError as err:  # at the file and line of the mistake, whichever module of the package holds it
+        del sys.modules[name]
+        raise LoadError(f"importing the model failed: {type(err).__name__}: {err.msg}", file=err.filename or init,
+                        line=err.lineno) from None
     except Exception as err:
         del sys.modules[name]
         raise LoadError(f"importing the model failed: {type(err).__name__}: {err}", file=init) from None

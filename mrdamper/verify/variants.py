@@ -83,6 +83,7 @@ class Variant:
     generate: list[tuple[str, str, int | None]] = field(default_factory=list)  # (name, file, line)
     values: list[Assignment] = field(default_factory=list)
     file: str = ""
+    extends_line: int | None = None  # where ``extends:`` is written
 
 
 def load_variants(folder: Path) -> dict[str, Variant]:
@@ -106,7 +107,8 @@ def load_variants(folder: Path) -> dict[str, Variant]:
                              v.source if isinstance(v, ValueSpec) else "", str(path), lines.line_of(("values", p)))
                   for p, v in doc.values.items()]
         generate = [(g, str(path), lines.line_of(("generate", i))) for i, g in enumerate(doc.generate)]
-        found[doc.variant] = Variant(doc.variant, doc.doc, doc.default, doc.extends, generate, values, str(path))
+        found[doc.variant] = Variant(doc.variant, doc.doc, doc.default, doc.extends, generate, values, str(path),
+                                     lines.line_of(("extends",)) if doc.extends is not None else None)
     defaults = [v for v in found.values() if v.default]
     if found and len(defaults) != 1:
         problems.append(LoadError(f"exactly one variant must say 'default: true', found {len(defaults)}",
@@ -127,9 +129,9 @@ def resolve(variants: Mapping[str, Variant], name: str, *, where: Path) -> list[
     while current is not None:
         if current not in variants:
             also = did_you_mean(current, variants)
-            origin = chain[-1].file if chain else where
+            origin, line = (chain[-1].file, chain[-1].extends_line) if chain else (where, None)
             raise LoadError(f"unknown variant {current!r}{also}; choose one of {', '.join(sorted(variants))}",
-                            file=origin)
+                            file=origin, line=line)
         if any(v.name == current for v in chain):
             raise LoadError(f"variant {name!r} extends itself through {current!r}", file=variants[current].file)
         chain.append(variants[current])

@@ -228,3 +228,18 @@ def test_a_verdict_with_no_finite_value_says_why_in_the_tree(springmass: Path):
     assert [line.strip() for line in lines].count(why) == 1
     assert lines[lines.index(next(line for line in lines if "REQ-T-001" in line)) + 1].strip() == why
     assert not any("unused" in line for line in lines)
+
+
+def test_a_syntax_error_in_the_model_is_named_at_its_file_and_line(springmass: Path, capsys):
+    module = springmass / "model" / "__init__.py"
+    lines = module.read_text().count("\n")
+    module.write_text(module.read_text() + "def broken(:\n")
+    assert main(["check", "--project", str(springmass)]) == 2
+    assert capsys.readouterr().err.startswith(f"error: {module}:{lines + 1}: importing the model failed: SyntaxError")
+
+
+def test_an_unknown_variant_extended_is_named_at_its_extends_line(springmass: Path, capsys):
+    path = springmass / "variants" / "heavy.yaml"
+    path.write_text("variant: heavy\ndoc: x\nextends: stif\nvalues: {}\n")
+    assert main(["check", "--project", str(springmass), "--variant", "heavy"]) == 2
+    assert capsys.readouterr().err.startswith(f"error: {path}:3: unknown variant 'stif' (did you mean 'stiff'?)")
