@@ -198,7 +198,8 @@ class SystemModel:
         """Requirements whose verdict depends on a node (value, usage, block, analysis).
 
         A block counts through its value properties and parts (and its satisfy links); a
-        requirement counts through its criterion value and its derived children.
+        requirement counts through its criterion value and its derived children (so a requirement
+        asked about gives itself and the requirements it derives from).
         """
         if node_id not in self.graph:
             raise ModelError("no such element or value", element=node_id)
@@ -211,7 +212,7 @@ class SystemModel:
         downstream = set(seeds)
         for seed in seeds:
             downstream |= self.influences(seed)
-        affected: set[str] = set()
+        affected: set[str] = {node_id} if self.kind(node_id) == "requirement" else set()  # its own, and its parents'
         for req in self.ids("requirement"):
             value = self.criterion_value(req)
             if value in downstream or node_id in self.satisfied_by(req):

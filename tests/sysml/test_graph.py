@@ -66,3 +66,14 @@ def test_a_misspelt_path_gets_the_closest_id_as_it_is_written():
         model.resolve("car.wheel.forse_in")
     with pytest.raises(ModelError, match=r"of that name$"):
         model.resolve("Truck.Axle")
+
+
+def test_a_requirement_s_impact_is_its_own_verdict_and_its_parents():
+    # a review found 'impact REQ-SYS-001' say that no requirement depends on it, though REQ-STK-001 is its worst
+    parent = Requirement(id="REQ-0", text="The car shall be good.", level="stakeholder", satisfied_by=["Car"])
+    child = Requirement(id="REQ-2", text="The car shall be light.", level="system", satisfied_by=["Car"],
+                        derived_from=["REQ-0"])
+    model, issues = assemble("car", [*_car(), parent, child])
+    assert issues == []
+    assert model.requirements_depending_on("REQ-2") == ["REQ-0", "REQ-2"]
+    assert model.requirements_depending_on("REQ-0") == ["REQ-0"]
