@@ -43,7 +43,7 @@ def salib(module: str) -> ModuleType:
         return importlib.import_module(f"SALib.{module}")
     except ImportError:
         raise UsageError("a sobol plan needs SALib, which the robust extra installs: "
-                         "pip install 'mrdamper[robust]'") from None
+                         "pip install 'mrdamper[robust]' (in a checkout: pip install -e '.[robust]')") from None
 
 
 def wilson_interval(passes: int, samples: int, z: float = Z95) -> tuple[float, float]:

@@ -279,8 +279,8 @@ def _distributed() -> Any:  # noqa: ANN401 - the module
     try:
         import distributed  # noqa: PLC0415 - optional extra, heavy import
     except ImportError:
-        raise ClusterError("a Dask run needs the robust extra: pip install 'mrdamper[robust]' "
-                           "(or pass --scheduler serial)") from None
+        raise ClusterError("a Dask run needs the robust extra: pip install 'mrdamper[robust]' (in a checkout: "
+                           "pip install -e '.[robust]'), or pass --scheduler serial") from None
     return distributed
 
 

@@ -231,10 +231,11 @@ def _input_domains(model: SystemModel) -> Iterator[tuple[str, str]]:
             except MrdamperError as err:
                 yield usage.id, f"{name}: {err.message}", f"constants.{name}"
                 continue
-            known[name] = value
             why = domains.problem(value, domain=param.domain, choices=param.choices, unit=param.unit or "")
             if why:
                 yield usage.id, f"{name}: {why}", f"constants.{name}"
+                continue
+            known[name] = value  # a relation is judged between values in their domains only
         for relation in block.requires:
             left, comparator, right = relation.split()
             if left in known and right in known and not _holds(known[left], comparator, known[right]):

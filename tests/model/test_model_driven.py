@@ -76,6 +76,7 @@ def test_a_bad_scenario_value_exits_2_naming_the_line_it_is_written_on(builtin_c
     err = capsys.readouterr().err
     assert code == 2 and words in err
     assert f"{path}:{line}:" in err
+    assert err.count("\n") == 1, err  # a duration out of its domain is not also said to break dt < duration
     assert not (tmp_path / "out").exists()
 
 

@@ -212,7 +212,7 @@ def test_a_sobol_plan_without_salib_says_how_to_install_it(linear_project: Path,
                  "--samples", "64", "--out", str(tmp_path / "out")])
     assert code == 2
     assert capsys.readouterr().err == ("error: a sobol plan needs SALib, which the robust extra installs: "
-                                       "pip install 'mrdamper[robust]'\n")
+                                       "pip install 'mrdamper[robust]' (in a checkout: pip install -e '.[robust]')\n")
 
 
 def test_the_command_exits_0_when_every_target_is_met(linear_project: Path, tmp_path: Path,
