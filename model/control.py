@@ -11,6 +11,7 @@ low-pass corner is designed on the car (PAR-SKYHOOK-BAND: the transmissibility c
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import defaultdict
 from collections.abc import Callable, Mapping, Sequence
@@ -33,6 +34,9 @@ CAR_BINDINGS = {"sprung_mass": "QuarterCar.SprungMass.mass", "unsprung_mass": "Q
 
 
 SIMULATION = {"duration": positive_input("duration", "s"), "dt": positive_input("dt", "s")}
+# the band a step response is counted settled within (a fraction of the step height): the model's
+SETTLING_INPUT = {"settling_band": ""}
+SETTLING_BINDING = {"settling_band": "QuarterCar.settling_band"}
 # the controller's settings (values of the Controller block): model name -> (unit, solver keyword)
 SETTINGS = {"lag": ("s", "lag_s"), "skyhook_damping": ("N*s/m", "skyhook_ns_per_m"),
             "groundhook_damping": ("N*s/m", "groundhook_ns_per_m"), "max_current": ("A", "max_current_a"),
@@ -113,6 +117,27 @@ def _closed_loop(road: dict[str, float | str], controller: str, duration: float,
     row, response = control_study.run_one(str(road["kind"]), controller, road=made, duration_s=duration, dt_s=dt,
                                           **run)
     return _closed_loop_outcome(row, response)
+
+
+def _settled_within(outcome: Outcome, band: float) -> Outcome:
+    """``outcome`` of a step run with its settling time (s, inf: never) within ``band`` of the
+    step's height (a fraction), from its own series."""
+    series = outcome.series
+    final = float(series["road_m"][-1])
+    settled = metrics.settling_time_s(series["t"], series["sprung_displacement_m"], final, band=band)
+    return dataclasses.replace(outcome, values={**outcome.values, "settling_time": settled})
+
+
+def _closed_loop_step(settling_band: float, **call: Any) -> Outcome:
+    """:func:`_closed_loop` on a step road, settled within ``settling_band`` (a fraction)."""
+    return _settled_within(_closed_loop(**call), settling_band)
+
+
+def _closed_loop_step_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
+    """:func:`_closed_loop_step` of each call (a call whose inputs fail is returned as its exception)."""
+    plain = [{k: v for k, v in call.items() if k != "settling_band"} for call in calls]
+    return [found if isinstance(found, Exception) else _settled_within(found, call["settling_band"])
+            for call, found in zip(calls, _closed_loop_batch(plain), strict=True)]
 
 
 RUN_INPUTS = ("road", "controller", "duration", "dt")  # what the calls of one kernel call share
@@ -298,10 +323,12 @@ def constraints() -> list[ConstraintBlock]:
                             "acceleration or RMS dynamic tire load kt (zu - r); resonance share: the uncontrolled "
                             "Wk-weighted body acceleration's power below sqrt(2) f_body, "
                             "f_body = sqrt(ks / ms) / 2 pi"),
-        constraint("ClosedLoopStepResponse", _closed_loop, batch=_closed_loop_batch,
+        constraint("ClosedLoopStepResponse", _closed_loop_step, batch=_closed_loop_step_batch,
                    name="Closed-loop step response",
-                   inputs=CLOSED_LOOP_INPUTS, outputs={**CLOSED_LOOP_OUTPUTS, "settling_time": "s"},
-                   defaults={**CLOSED_LOOP_DEFAULTS, "road": "Road.Step"}, requires=("dt < duration",),
+                   inputs={**CLOSED_LOOP_INPUTS, **SETTLING_INPUT},
+                   outputs={**CLOSED_LOOP_OUTPUTS, "settling_time": "s"},
+                   defaults={**CLOSED_LOOP_DEFAULTS, **SETTLING_BINDING, "road": "Road.Step"},
+                   requires=("dt < duration",),
                    equation="(2.5)-(2.8) with Uc from the controller on the 75 mm step"),
     ]
 

@@ -20,7 +20,7 @@ from mrdamper.solvers.semi_active import bouc_wen_numbers
 from mrdamper.sysml.elements import ConstraintBlock, Outcome
 
 from .blocks import block_input, constraint
-from .control import CAR_BINDINGS, CAR_INPUTS, SIMULATION
+from .control import CAR_BINDINGS, CAR_INPUTS, SETTLING_BINDING, SETTLING_INPUT, SIMULATION
 from .control import quarter_car as car_params
 from .damper_models import MR_DAMPER, make_damper
 from .scenario import make_road
@@ -88,12 +88,14 @@ def _response_outcome(response: quarter_car.Response) -> Outcome:
     return Outcome(values=_metrics(response), series=_series(response), measures=MEASURES)
 
 
-def _step_outcome(road: Mapping[str, float | str], response: quarter_car.Response) -> Outcome:
-    """Overshoot and settling of a step response, measured against the road's own step height."""
+def _step_outcome(road: Mapping[str, float | str], response: quarter_car.Response, settling_band: float) -> Outcome:
+    """Overshoot and settling (within ``settling_band``, a fraction of the height) of a step response,
+    measured against the road's own step height."""
     height = float(road["height"])
     values = _metrics(response)
     values["overshoot_pct"] = metrics.overshoot_pct(response.zs, response.road, step_height_m=height)
-    values["settling_time"] = metrics.settling_time_s(response.t, response.zs, height)  # inf: never settles
+    values["settling_time"] = metrics.settling_time_s(response.t, response.zs, height,  # inf: never settles
+                                                      band=settling_band)
     return Outcome(values=values, series=_series(response), measures=MEASURES)
 
 
@@ -105,13 +107,15 @@ def _response_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome]:
     return [_response_outcome(response) for response in _simulate_batch(calls)]
 
 
-def _step_response(road: dict[str, float | str], **scenario: float | str) -> Outcome:
+def _step_response(road: dict[str, float | str], settling_band: float, **scenario: float | str) -> Outcome:
     """The response to the road's step; overshoot and settling are measured against its own height."""
-    return _step_outcome(road, _simulate(road, **scenario))  # type: ignore[arg-type]
+    return _step_outcome(road, _simulate(road, **scenario), settling_band)  # type: ignore[arg-type]
 
 
 def _step_response_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome]:
-    return [_step_outcome(call["road"], response) for call, response in zip(calls, _simulate_batch(calls), strict=True)]
+    runs = _simulate_batch([{k: v for k, v in call.items() if k != "settling_band"} for call in calls])
+    return [_step_outcome(call["road"], response, call["settling_band"]) for call, response in
+            zip(calls, runs, strict=True)]
 
 
 def _improvement(baseline: float, candidate: float) -> dict[str, float]:
@@ -158,9 +162,12 @@ def constraints() -> list[ConstraintBlock]:
                    requires=("dt < duration",),
                    equation="(2.1)-(2.8), (2.6) corrected; damper (2.10)-(2.16); metrics of chapter 3"),
         constraint("QuarterCarStepResponse", _step_response, batch=_step_response_batch, name="Open-loop step response",
-                   inputs={**SCENARIO, **CAR_INPUTS}, outputs={**RESPONSE_OUTPUTS, "settling_time": "s"},
-                   defaults={**CAR_BINDINGS, "road": "Road.Step", "damper": MR_DAMPER}, requires=("dt < duration",),
-                   equation="(2.1)-(2.8) on the step road; overshoot and 2 % settling time against its height"),
+                   inputs={**SCENARIO, **CAR_INPUTS, **SETTLING_INPUT},
+                   outputs={**RESPONSE_OUTPUTS, "settling_time": "s"},
+                   defaults={**CAR_BINDINGS, **SETTLING_BINDING, "road": "Road.Step", "damper": MR_DAMPER},
+                   requires=("dt < duration",),
+                   equation="(2.1)-(2.8) on the step road; overshoot and settling time (within the band) against "
+                            "its height"),
         *(constraint(f"Improvement{suffix}", _improvement, name=f"Improvement over a baseline ({unit or '1'})",
                      inputs={"baseline": unit, "candidate": unit}, outputs={"improvement_pct": "percent"},
                      equation="100 (baseline - candidate) / |baseline|  (Tables 8.1, 8.4)")

@@ -81,7 +81,10 @@ def blocks() -> list[Block]:
                 value("motion_ratio", "", 1.0, "damper-to-wheel motion ratio MR (4.2)"),
                 value("ride_frequency_target", "Hz", 1.2, "design ride frequency, thesis 4.3"),
                 value("damping_ratio_min", "", 0.25, "minimum damping ratio (4.6)"),
-                value("damping_ratio_max", "", 0.65, "maximum damping ratio (4.7)")]),
+                value("damping_ratio_max", "", 0.65, "maximum damping ratio (4.7)"),
+                value("settling_band", "percent", 2.0, "the band a step response is counted settled within, "
+                      "of the step's height: the 2 % settling time of thesis 8.1 (REQ-SYS-011, REQ-SYS-019)",
+                      domain="positive")]),
         _block("QuarterCar.SprungMass", "Sprung mass", "Vehicle body share of one corner.",
                values=[value("mass", "kg", 2500.0, "ms, Table 2.1", domain="positive")]),
         _block("QuarterCar.UnsprungMass", "Unsprung mass", "Wheel, hub and axle share.",

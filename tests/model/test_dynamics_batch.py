@@ -42,6 +42,9 @@ def test_a_batch_gives_every_call_its_own_response_bit_for_bit(project, block_id
     block = project.model.element(block_id)
     calls = [_call(BOUC_WEN), _call(BOUC_WEN, sprung_mass=2750.0), _call({**BOUC_WEN, "c0a_ns_per_m": 4000.0}),
              _call(PASSIVE), _call(PASSIVE, sprung_mass=2250.0), _call(BOUC_WEN, road={**STEP, "height": 0.05})]
+    if block_id == "QuarterCarStepResponse":  # settled within the model's band: a call's own, as every input
+        calls = [{**call, "settling_band": band} for call, band in zip(calls, (0.02, 0.05, 0.02, 0.02, 0.1, 0.02),
+                                                                         strict=True)]
     together = block.batch_function(calls)
     assert len(together) == len(calls)
     for call, outcome in zip(calls, together, strict=True):

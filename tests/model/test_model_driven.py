@@ -276,3 +276,19 @@ def test_the_analytical_demand_drives_over_the_step_the_simulation_drives_over()
     assert moved["AN-DEMAND-LINEAR.peak_force_time"].value == pytest.approx(
         base["AN-DEMAND-LINEAR.peak_force_time"].value + 1.005, abs=1.5e-3)  # 1 s later, the ramp's 10 ms half
     assert moved["AN-DEMAND-LINEAR.peak_force"].value != base["AN-DEMAND-LINEAR.peak_force"].value
+
+
+def test_the_settling_band_is_the_model_s_in_the_open_and_the_closed_loop():
+    # a review found the 2 % of REQ-SYS-011 and REQ-SYS-019 only in metrics.settling_time_s's default
+    from mrdamper.solvers import metrics  # noqa: PLC0415
+
+    model = load_project(None, "optimized").model
+    evaluator = Evaluator()
+    base = evaluator.evaluate(model)
+    wider = evaluator.evaluate(model, {"QuarterCar.settling_band": 5.0}).values  # percent
+    for case in ("AN-OL-STEP-PASSIVE", "AN-OL-STEP-BW", "AN-PID-STEP"):
+        series = base.nodes[case].series
+        for values, band in ((base.values, 0.02), (wider, 0.05)):
+            expected = metrics.settling_time_s(series["t"], series["sprung_displacement_m"], 0.075, band=band)
+            assert values[f"{case}.settling_time"].value == pytest.approx(expected, rel=1e-12), (case, band)
+        assert wider[f"{case}.settling_time"].value < base.values[f"{case}.settling_time"].value, case
