@@ -122,7 +122,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     try:
         with _sigterm_raises():
-            return command.run(args)
+            code = command.run(args)
+            sys.stdout.flush()  # here, not at exit: a reader that has gone is then this command's broken pipe
+            return code
     except MrdamperError as err:
         return _report(*(p.render() for p in getattr(err, "problems", [err])), debug=args.debug)
     except KeyboardInterrupt:
@@ -131,11 +133,18 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _stopped("terminated", TERMINATED, debug=args.debug)
     except BrokenPipeError:
         return _pipe_closed()
-    except OSError as err:  # a file or folder that cannot be written or read, named as the user gave it
-        return _report(_os_message(err), debug=args.debug)
+    except OSError as err:
+        if err.filename is None:  # no file's error (a connection reset, a timeout): an internal one
+            return _internal(err, debug=args.debug)
+        return _report(_os_message(err), debug=args.debug)  # a file or folder, named as the user gave it
     except Exception as err:  # noqa: BLE001 - the CLI promises one line and exit 2
-        return _report(f"internal error: {type(err).__name__}: {err} (run again with --debug for the traceback)",
-                       debug=args.debug)
+        return _internal(err, debug=args.debug)
+
+
+def _internal(err: Exception, *, debug: bool) -> int:
+    """An error no input explains: its type and text, and how to see where it happened; exit code 2."""
+    return _report(f"internal error: {type(err).__name__}: {err} (run again with --debug for the traceback)",
+                   debug=debug)
 
 
 @contextlib.contextmanager
@@ -190,10 +199,7 @@ _STAGING = re.compile(r"^\.(?P<name>.+)\.[A-Za-z0-9_]{8}\.(?:new|old|probe|tmp(?
 def _os_message(err: OSError) -> str:
     """``<path>: <reason>`` of a file error, the path of what was being written rather than the
     temporary name beside it (``.<name>.<random>.new``)."""
-    path = err.filename if err.filename is not None else None
-    if path is None:
-        return f"{err.strerror or err}"
-    where = Path(os.fsdecode(path))
+    where = Path(os.fsdecode(err.filename))
     staged = _STAGING.match(where.name)
     if staged:
         where = where.with_name(staged["name"])

@@ -44,15 +44,15 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--cycles", type=float, default=None,
                         help="periods to drive; the last one is the loop (default 3; --piston only)")
     parser.add_argument("--voltage", type=float, default=None, help="constant command v in V (default: the damper's)")
-    parser.add_argument("--duration", type=float, default=10.0, help="simulated time in s (default 10)")
+    parser.add_argument("--duration", type=float, default=None, help="simulated time in s (default 10; --road only)")
     parser.add_argument("--dt", type=float, default=None, help="fixed time step in s (default: the damper's)")
     parser.add_argument(
         "--param", action="append", default=[], metavar="NAME=VALUE", help="set a damper or quarter-car parameter"
     )
-    parser.add_argument("--seed", type=int, default=0, help="seed of the random roads (default 0)")
+    parser.add_argument("--seed", type=int, default=None, help="seed of the random roads (default 0; --road only)")
     parser.add_argument(
-        "--jump-treatment", choices=roads.JUMP_TREATMENTS, default="impulse",
-        help="how a road jump's ct*dr/dt impulse is treated (default impulse)",
+        "--jump-treatment", choices=roads.JUMP_TREATMENTS, default=None,
+        help="how a road jump's ct*dr/dt impulse is treated (default impulse; --road only)",
     )
     parser.add_argument(
         "--controller", choices=CONTROLLER_NAMES, default="none",
@@ -61,7 +61,7 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--json", action="store_true", help="print the metrics as JSON")
     parser.add_argument("--plot", type=Path, default=None, metavar="FILE.png",
-                        help=f"draw response, force, road (a file ending .{', .'.join(PLOT_FORMATS)})")
+                        help=f"draw response, force, road (a file ending .{', .'.join(PLOT_FORMATS)}; --road only)")
     parser.epilog = (parser.epilog or "") + "\n" + _param_help() + "\n"
 
 
@@ -152,18 +152,20 @@ def run(args: argparse.Namespace) -> int:
     damper = _with_voltage(base.with_values(**damper_values), args)
     if args.piston is not None:
         return _run_piston(args, damper)
-    if args.seed < 0:
+    seed = 0 if args.seed is None else args.seed
+    if seed < 0:
         raise ParameterError("must be a non-negative integer", element="seed")
-    road = roads.make_road(args.road, **roads.select_parameters(args.road, seed=args.seed,
-                                                            jump_treatment=args.jump_treatment))
+    road = roads.make_road(args.road, **roads.select_parameters(args.road, seed=seed,
+                                                            jump_treatment=args.jump_treatment or "impulse"))
+    duration = 10.0 if args.duration is None else args.duration
     if args.controller == "none":
-        res = simulate(car, damper, road, duration_s=args.duration, dt_s=args.dt)
+        res = simulate(car, damper, road, duration_s=duration, dt_s=args.dt)
     else:
         if args.controller != "pid" and not isinstance(damper, MR_DAMPERS):
             raise ParameterError("the MR controllers act through a damper with a command; use --damper bouc-wen "
                                  "or spencer", element=args.controller)
         controller = build_controller(args.controller, car, damper, road=road)
-        res = simulate(car, controller.damper, road, duration_s=args.duration, dt_s=args.dt, controller=controller)
+        res = simulate(car, controller.damper, road, duration_s=duration, dt_s=args.dt, controller=controller)
     # a metric that could not be determined (a response that never settles) is null, not Infinity
     values = {k: (v if v is None or math.isfinite(v) else None) for k, v in compute_metrics(res, road).items()}
     if args.plot is not None:
@@ -198,6 +200,7 @@ def _quantity(text: str, unit: str, name: str) -> float:
 #: what matplotlib writes a figure as, by the file's ending
 PLOT_FORMATS = ("png", "pdf", "svg", "jpg", "jpeg", "tif", "tiff", "webp", "eps", "ps")
 PISTON_ONLY = ("amplitude", "frequency", "cycles")
+ROAD_ONLY = ("duration", "seed", "jump_treatment", "plot")
 
 
 def _check_options(args: argparse.Namespace) -> None:
@@ -208,24 +211,33 @@ def _check_options(args: argparse.Namespace) -> None:
         if given:
             raise UsageError(f"{', '.join(given)} drive{'s' if len(given) == 1 else ''} the damper alone: give "
                              "--piston, not --road")
-    elif args.controller != "none":
-        raise UsageError("--controller drives a quarter car: give --road, not --piston")
+    else:
+        given = [f"--{name.replace('_', '-')}" for name in ROAD_ONLY if getattr(args, name) is not None]
+        if args.controller != "none":
+            given.insert(0, "--controller")
+        if given:
+            raise UsageError(f"{', '.join(given)} drive{'s' if len(given) == 1 else ''} a quarter car: give --road, "
+                             "not --piston")
     if args.voltage is not None and args.controller != "none":
         raise UsageError("--voltage holds the command constant; a --controller commands it")
     if args.plot is not None:
         ending = args.plot.suffix.lower().removeprefix(".")
         if args.plot.is_dir() or ending not in PLOT_FORMATS:
             raise UsageError(f"--plot {args.plot}: give a file ending .{', .'.join(PLOT_FORMATS)}")
+        folder = next(p for p in args.plot.absolute().parents if p.exists())
+        if not folder.is_dir():
+            raise UsageError(f"--plot {args.plot}: {folder} is not a folder")
 
 
 def _with_voltage(damper: dampers.Damper, args: argparse.Namespace) -> dampers.Damper:
     """The damper with its command held at ``--voltage`` (V) from the start, if given."""
     if args.voltage is None:
         return damper
-    if not hasattr(damper, "initial_filter_v"):
+    if not hasattr(damper, "voltage_v"):
         raise UsageError(f"--voltage: the {args.damper} damper takes no command voltage")
     voltage = non_negative("voltage", args.voltage)
-    return damper.with_values(voltage_v=voltage, initial_filter_v=voltage)
+    held = {"initial_filter_v": voltage} if hasattr(damper, "initial_filter_v") else {}  # a filter starts there
+    return damper.with_values(voltage_v=voltage, **held)
 
 
 def _run_piston(args: argparse.Namespace, damper: dampers.Damper) -> int:

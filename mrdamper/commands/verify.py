@@ -5,13 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 from mrdamper.commands import Command, add_project_arguments
 from mrdamper.errors import UsageError
-
-if TYPE_CHECKING:
-    from mrdamper.verify.project import Project
 
 
 def _add_arguments(parser: argparse.ArgumentParser) -> None:
@@ -33,21 +30,25 @@ def _add_arguments(parser: argparse.ArgumentParser) -> None:
                         help="compute every node afresh; neither read nor write .mrdamper-cache/ ($MRDAMPER_CACHE_DIR)")
 
 
-def _check_variant(project: Project, args: argparse.Namespace, baseline: dict[str, Any] | None) -> None:
-    """UsageError, before anything is written, for a baseline of another variant than this run's
+def _check_variant(args: argparse.Namespace, baseline: dict[str, Any] | None) -> None:
+    """UsageError, before anything is evaluated, for a baseline of another variant than this run's
     (its regressions would be the variants' differences) or an update of the baseline from a
     variant that is not the project's default (the one baseline is the default's)."""
+    from mrdamper.verify.project import builtin_project  # noqa: PLC0415
     from mrdamper.verify.variants import default_variant, load_variants  # noqa: PLC0415
 
+    if baseline is None and not args.update_baseline:
+        return
+    root = args.project if args.project is not None else builtin_project()
+    default = default_variant(load_variants(root / "variants"))
+    variant = args.variant or default
     given = baseline.get("variant") if baseline is not None else None
-    if given is not None and given != project.variant:
-        raise UsageError(f"--baseline {args.baseline} is of variant {given!r}, this run of {project.variant!r}: "
+    if given is not None and given != variant:
+        raise UsageError(f"--baseline {args.baseline} is of variant {given!r}, this run of {variant!r}: "
                          f"compare runs of one variant (--variant {given})")
-    if args.update_baseline:
-        default = default_variant(load_variants(project.root / "variants"))
-        if project.variant != default:
-            raise UsageError(f"--update-baseline writes the baseline of the default variant {default!r}; this run is "
-                             f"of {project.variant!r}")
+    if args.update_baseline and variant != default:
+        raise UsageError(f"--update-baseline writes the baseline of the default variant {default!r}; this run is "
+                         f"of {variant!r}")
 
 
 def _run(args: argparse.Namespace) -> int:
@@ -71,8 +72,8 @@ def _run(args: argparse.Namespace) -> int:
                              "(--project DIR)")
     baseline = load_baseline(args.baseline) if args.baseline else None
     check_replaceable(args.out, REPORT_FOLDER)  # before the run, not after it
+    _check_variant(args, baseline)
     run = verify(args.project, args.variant, cache=not args.no_cache, progress=not args.json)
-    _check_variant(run.project, args, baseline)
     out: Path = args.out
     data = write_all(run, out, baseline).data
     if args.update_baseline:

@@ -167,7 +167,10 @@ def _build(module: ModuleType, root: Path, variant: str | None, limits: Mapping[
 
 def load_project(root: Path | None = None, variant: str | None = None, *, full_rules: bool = False,
                  generate: bool = True) -> Project:
-    """Load and validate a project; every error found is raised at once (:mod:`mrdamper.errors`).
+    """Load and validate a project; every error found is raised at once (:mod:`mrdamper.errors`),
+    except what follows from a requirement or analysis document that does not load: then its
+    problems and the variants' own are raised, and neither the generators (which read the
+    requirements' thresholds) nor the graph's checks (whose references into it would dangle) run.
     ``generate`` false leaves the values a variant computes (the optimizer's design) unset: for a
     check of the documents and the graph that runs no solver."""
     root = (root or builtin_project()).resolve()
@@ -175,15 +178,17 @@ def load_project(root: Path | None = None, variant: str | None = None, *, full_r
         raise LoadError("is not a folder: a project is a folder" if root.exists() else "project folder does not exist",
                         file=root)
     module = _import_model(root)
-    # the documents' own problems alone: a document that does not load leaves every reference to
-    # what it holds dangling, and those findings (with a wrong "did you mean") would bury its line
+    # a document that does not load leaves every reference to what it holds dangling, and those
+    # findings (with a wrong "did you mean") would bury its line: then only the variants, which do
+    # not depend on the documents, are checked beside it
     documents, where, problems = _documents(root)
-    raise_all(problems[:MAX_PROBLEMS])
     try:  # without a model every reference would dangle
-        elements, variant, applied = _build(module, root, variant, thresholds(documents), generate)
+        elements, variant, applied = _build(module, root, variant, thresholds(documents), generate and not problems)
     except MrdamperError as err:
         raise_all([*problems, *_problems(err)])
         raise
+    if problems:
+        raise_all([*problems, *applied][:MAX_PROBLEMS])
     problems += applied
     model, issues = assemble(getattr(module, "NAME", root.name), elements + documents)
     findings = validate(model, issues, full=True)

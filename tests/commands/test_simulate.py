@@ -110,8 +110,22 @@ def test_the_voltage_holds_the_command_on_a_road_too(capsys: pytest.CaptureFixtu
     (["--damper", "bouc-wen", "--piston", "sine", "--controller", "skyhook"], "give --road, not --piston"),
     (["--damper", "bouc-wen", "--road", "step", "--controller", "skyhook", "--voltage", "2"], "a --controller"),
     (["--damper", "bouc-wen", "--road", "step", "--plot", "fig.tmp"], "give a file ending .png"),
+    (["--damper", "bouc-wen", "--road", "step", "--plot", f"{Path(__file__).resolve()}/fig.png"],
+     f"{Path(__file__).resolve()} is not a folder"),
+    (["--damper", "bouc-wen", "--piston", "sine", "--plot", "fig.png", "--seed", "3"],
+     "--seed, --plot drive a quarter car: give --road, not --piston"),
+    (["--damper", "bouc-wen", "--piston", "sine", "--duration", "2"], "--duration drives a quarter car"),
 ])
 def test_an_option_the_run_would_ignore_or_cannot_write_is_refused_first(argv, words, capsys) -> None:
     assert main(["simulate", *argv]) == 2
     err = capsys.readouterr().err
     assert words in err and err.count("\n") == 1
+
+
+def test_the_dahl_damper_takes_the_voltage_too(capsys: pytest.CaptureFixture[str]) -> None:
+    # a review found the Dahl damper refused: it has a command voltage and no command filter
+    forces = []
+    for volts in ("0", "2"):
+        assert main(["simulate", "--damper", "dahl", "--piston", "sine", "--voltage", volts, "--json"]) == 0
+        forces.append(json.loads(capsys.readouterr().out)["metrics"]["max_force_N"])
+    assert forces[1] > forces[0] + 50.0

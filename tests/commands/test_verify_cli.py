@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import io
 import json
+import os
+import subprocess
 import sys
 from pathlib import Path
 
@@ -187,6 +189,12 @@ def test_a_document_that_does_not_load_is_the_only_error(springmass: Path, capsy
     assert main(["check", "--project", str(springmass)]) == 2
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith(f"error: {reqs}:") and "malformed YAML" in err[0], err
+    # a variant's own mistake does not depend on the documents: it is said beside it
+    soft = springmass / "variants" / "soft.yaml"
+    soft.write_text(soft.read_text().replace("10000 N/m", "10000 N/mmm"))
+    assert main(["check", "--project", str(springmass), "--variant", "soft"]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 2 and err[1].startswith(f"error: {soft}:4: ") and "unknown unit" in err[1], err
 
 
 def test_a_project_that_is_a_file_is_named_as_no_folder(tmp_path: Path, capsys):
@@ -196,13 +204,14 @@ def test_a_project_that_is_a_file_is_named_as_no_folder(tmp_path: Path, capsys):
     assert capsys.readouterr().err == f"error: {given}: is not a folder: a project is a folder\n"
 
 
-def test_a_baseline_of_another_variant_is_refused_before_anything_is_written(springmass: Path, tmp_path: Path,
-                                                                           capsys):
+def test_a_baseline_of_another_variant_is_refused_before_anything_is_evaluated(springmass: Path, tmp_path: Path,
+                                                                             capsys, monkeypatch):
     baseline = tmp_path / "baseline.json"
     assert main(["verify", "--project", str(springmass), "--variant", "stiff", "--json",
                  "--out", str(tmp_path / "a")]) in (0, 1)
     baseline.write_text(capsys.readouterr().out)
     out = tmp_path / "b"
+    monkeypatch.setattr("mrdamper.verify.run.verify", lambda *a, **k: pytest.fail("evaluated before refusing"))
     assert main(["verify", "--project", str(springmass), "--variant", "soft", "--baseline", str(baseline),
                  "--out", str(out)]) == 2
     assert "is of variant 'stiff', this run of 'soft'" in capsys.readouterr().err and not out.exists()
@@ -243,3 +252,24 @@ def test_an_unknown_variant_extended_is_named_at_its_extends_line(springmass: Pa
     path.write_text("variant: heavy\ndoc: x\nextends: stif\nvalues: {}\n")
     assert main(["check", "--project", str(springmass), "--variant", "heavy"]) == 2
     assert capsys.readouterr().err.startswith(f"error: {path}:3: unknown variant 'stif' (did you mean 'stiff'?)")
+
+
+def test_a_closed_pipe_ends_the_real_process_quietly_with_141(springmass: Path):
+    # a review found exit 120 and "Exception ignored ... BrokenPipeError": the output was only flushed at exit
+    env = {k: v for k, v in os.environ.items() if k != "PYTHONUNBUFFERED"}
+    with subprocess.Popen([sys.executable, "-m", "mrdamper", "check", "--project", str(springmass)],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env) as run:
+        run.stdout.close()  # the reader has gone before anything is printed, as `| head -n0`
+        err = run.stderr.read().decode()
+        code = run.wait(timeout=120)
+    assert code == 141 and err == ""
+
+
+def test_an_os_error_of_no_file_is_an_internal_error_with_its_hint(monkeypatch, capsys, tmp_path):
+    def reset(*args, **kwargs):
+        raise ConnectionResetError(104, "Connection reset by peer")
+
+    monkeypatch.setattr("mrdamper.verify.run.verify", reset)
+    assert main(["verify", "--out", str(tmp_path / "v")]) == 2
+    assert capsys.readouterr().err == ("error: internal error: ConnectionResetError: [Errno 104] Connection reset by "
+                                       "peer (run again with --debug for the traceback)\n")
