@@ -134,7 +134,7 @@ def blocks() -> list[Block]:
                        value("turns", "", None, "N, calibrated (PAR-CALIBRATION)"),
                        value("fill_factor", "", COIL_FILL_FACTOR, "k, the copper's share of the coil window's "
                              "cross-section (R - Rc) z: the current density is N I / (k (R - Rc) z)",
-                             domain="positive"),
+                             (0.0, 1.0), domain="positive"),
                        value("width", "m", calibration.DEFAULT_COIL_WIDTH_M,
                              "z, the coil window's axial width: the calibration's coil of the thesis piston "
                              "(calibration.DEFAULT_COIL_WIDTH_M); the optimized and robust variants choose "

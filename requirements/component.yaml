@@ -30,6 +30,7 @@ requirements:
     name: Geometry within the design envelope
     text: Piston radius, core radius, pole length, gap and cylinder thickness shall each lie within the design envelope (R 15-32, Rc 6-28, L 10-25, g 0.8-2.0, t 5-15 mm).
     source: thesis Tables 4.1/4.2 search box, widened as argued in docs/reproduction-design.md (no design in the thesis box meets REQ-DMP-002 and REQ-CMP-003)
+    rationale: the envelope is the model's ten values MRDamper.Geometry.<variable>_min and _max, which the optimizer searches in too; the numbers in the text are theirs (a test holds them equal), and a variant that moves them moves this requirement, so it must say why in its source
     derived_from: [REQ-DMP-001, REQ-DMP-002]
     satisfied_by: [MRDamper.Geometry]
     verified_by: [PAR-ENVELOPE]

@@ -137,8 +137,6 @@ class AssemblyIssue:
     field: str = ""
 
 
-
-
 def assemble(name: str, elements: Iterable[Element]) -> tuple[SystemModel, list[AssemblyIssue]]:
     """Build the graph from declarations; duplicates and dangling references are returned.
 

@@ -54,7 +54,8 @@ def parse_quantity(text: str) -> pint.Quantity:
 def constant_value(raw: str | float, unit: str | None) -> float | str:
     """A constant as written (``'10 s'``, ``0.5``, ``'step'``) in ``unit``; a text when ``unit`` is None.
 
-    A bare number is taken as is only for a dimensionless ``unit`` (a unit is asked for otherwise:
+    A bare number is taken as is only for a dimensionless ``unit``, or when it is 0 in a unit
+    without an offset (a unit is asked for otherwise:
     ``0.0013`` for a value in m was read as 1.3 mm, ``1.3`` as 1.3 m); UnitError, its message
     starting with the constant as written, for a bare number of a dimensional value, a text that
     is not a quantity or a unit of another dimension.
@@ -62,7 +63,9 @@ def constant_value(raw: str | float, unit: str | None) -> float | str:
     if unit is None:
         return str(raw)
     if isinstance(raw, int | float) and not isinstance(raw, bool):
-        if not parse_unit(unit).dimensionless:
+        target = parse_unit(unit)
+        zero_anywhere = raw == 0 and ureg.Quantity(0.0, target).to_base_units().magnitude == 0.0  # 0 degC is no 0 K
+        if not (target.dimensionless or zero_anywhere):
             raise UnitError(f"{raw!r} has no unit; write it with one (e.g. '{raw:g} {unit}')")
         return float(raw)
     try:

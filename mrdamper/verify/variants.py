@@ -11,8 +11,8 @@ A variant document (one per source, as PyBaMM keeps one parameter set per paper)
       MRDamper.Geometry.Piston.radius: {value: 20 mm, source: thesis Table 4.3}
       Road.Step.kind: step
 
-A value is a quantity string (converted to the value property's unit), a number (in that
-unit) or a text; the long form adds its ``source``. Generators are functions of the model
+A value is a quantity string (converted to the value property's unit), a bare number (only
+for a dimensionless value, or 0) or a text; the long form adds its ``source``. Generators are functions of the model
 package (``GENERATORS``: name -> callable taking a reader of the model's values,
 ``read(path, unit) -> magnitude``, and returning ``{value path: (magnitude, unit, source)}``),
 for values that are computed, never typed in (the optimizer's design, from the model's own

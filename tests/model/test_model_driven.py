@@ -292,3 +292,25 @@ def test_the_settling_band_is_the_model_s_in_the_open_and_the_closed_loop():
             expected = metrics.settling_time_s(series["t"], series["sprung_displacement_m"], 0.075, band=band)
             assert values[f"{case}.settling_time"].value == pytest.approx(expected, rel=1e-12), (case, band)
         assert wider[f"{case}.settling_time"].value < base.values[f"{case}.settling_time"].value, case
+
+
+def test_zero_needs_no_unit_but_in_a_scale_with_an_offset():
+    from mrdamper.errors import UnitError  # noqa: PLC0415
+    from mrdamper.sysml.units import constant_value  # noqa: PLC0415
+
+    assert constant_value(0, "N*s/m") == 0.0 and constant_value(0.25, "") == 0.25
+    with pytest.raises(UnitError, match="0 has no unit"):
+        constant_value(0, "degC")  # 0 degC is 273.15 K
+
+
+def test_req_cmp_004_states_the_envelope_the_model_holds():
+    import re  # noqa: PLC0415
+
+    project = load_project(None, "thesis")
+    text = next(r for r in project.requirements if r.id == "REQ-CMP-004").text
+    stated = {symbol: (float(low), float(high)) for symbol, low, high in re.findall(r"(Rc|R|L|g|t) ([\d.]+)-([\d.]+)",
+                                                                                  text)}
+    names = {"R": "piston_radius", "Rc": "core_radius", "L": "pole_length", "g": "gap", "t": "cylinder_thickness"}
+    held = {symbol: tuple(round(1e3 * project.model.element(f"MRDamper.Geometry.{name}_{end}").default, 9)
+                          for end in ("min", "max")) for symbol, name in names.items()}
+    assert stated == held  # mm
