@@ -16,7 +16,7 @@ from mrdamper.verify.project import load_project
 # 1 %: inside every envelope, far above solver round-off; halving: for a value at a plateau (the
 # skyhook on the 20.8 rad/s sine has no force headroom, so 1 % moves nothing)
 PERTURBATIONS = (1.01, 0.5)
-MAX_TRIES = 8
+MAX_TRIES = 24  # PAR-ENVELOPE reads ten envelope values and the fill factor before any length
 
 
 @pytest.fixture(scope="module")

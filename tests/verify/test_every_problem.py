@@ -30,9 +30,9 @@ def test_three_mistakes_in_three_files_are_all_reported_by_check(builtin_copy: P
     variant = where("variants/thesis.yaml:9: no value property 'MRDamper.Geometry.Piston.pole_lenght' "
                     "(did you mean 'MRDamper.Geometry.Piston.pole_length'?)")
     unknown_type = where("analyses/closed_loop.yaml:19: AN-SKY-STEP: MR-005: type 'SemiActiveBenefits'")
-    typo = where("requirements/component.yaml:44: REQ-CMP-005: MR-002: criterion.value refers to unknown element "
+    typo = where("requirements/component.yaml:45: REQ-CMP-005: MR-002: criterion.value refers to unknown element "
                  "'PAR-ENVELOP.outer_diameter' (did you mean 'PAR-ENVELOPE.outer_diameter'?)")
-    consequence = where("requirements/component.yaml:61: REQ-CMP-010")
+    consequence = where("requirements/component.yaml:62: REQ-CMP-010")
     assert "a consequence: AN-SKY-STEP has an unknown type" in lines[consequence]
     assert variant < unknown_type < consequence and typo < consequence  # root causes first
 
@@ -47,7 +47,7 @@ def test_a_requirement_document_that_does_not_load_is_the_only_problem_named(bui
     assert main(["verify", "--project", str(builtin_copy), "--out", str(tmp_path / "out")]) == 2
     lines = [line for line in capsys.readouterr().err.splitlines() if line.startswith("error:")]
     assert len(lines) == 1, lines
-    assert "requirements/component.yaml:44" in lines[0] and "unknown unit 'mmm'" in lines[0]
+    assert "requirements/component.yaml:45" in lines[0] and "unknown unit 'mmm'" in lines[0]
 
 
 def test_a_threshold_in_the_wrong_unit_is_named_by_the_design_that_reads_it(builtin_copy: Path, tmp_path: Path,
@@ -58,7 +58,7 @@ def test_a_threshold_in_the_wrong_unit_is_named_by_the_design_that_reads_it(buil
     assert not (tmp_path / "out").exists()
     err = capsys.readouterr().err
     assert "reads the threshold of REQ-CMP-005 (80 N), which is no quantity in m" in err
-    assert "component.yaml:44: REQ-CMP-005: MR-008: criterion unit N is incompatible" in err
+    assert "component.yaml:45: REQ-CMP-005: MR-008: criterion unit N is incompatible" in err
 
 
 def test_check_runs_no_optimizer(tmp_path: Path, monkeypatch, capsys):
