@@ -59,13 +59,17 @@ LIMIT_VALUES = {"max_current_a": ("MRDamper.Electromagnet.Coil.max_current", "A"
                 "max_steel_flux_density_t": ("REQ-CMP-003", "T"),
                 "max_outer_diameter_m": ("REQ-CMP-005", "m"),
                 "max_coil_current_density_a_per_m2": ("REQ-CMP-006", "A/m^2"),
-                "coil_fill_factor": ("MRDamper.Electromagnet.Coil.fill_factor", "")}
+                "coil_fill_factor": ("MRDamper.Electromagnet.Coil.fill_factor", ""),
+                "steel_relative_permeability": ("MRDamper.Electromagnet.Core.relative_permeability", ""),
+                "steel_polarization_t": ("MRDamper.Electromagnet.Core.saturation_polarization", "T"),
+                "fluid_volume_fraction": ("MRDamper.Fluid.volume_fraction", "")}
 
 
 def design_limits(read: ModelValue) -> DesignLimits:
     """The limits of the design: the coil's full current and the thresholds of the requirements
     on the gap and steel flux densities, the package diameter and the coil current density (with
-    the coil's fill factor, which that density is computed with), and the design envelope."""
+    the coil's fill factor, which that density is computed with), the design envelope, and the
+    steel and fluid values of the B-H circuit the design is computed with."""
     envelope = tuple((read(ENVELOPE[f"{name}_min"], "m"), read(ENVELOPE[f"{name}_max"], "m"))
                      for name in ENVELOPE_ORDER)
     return DesignLimits(**{name: read(path, unit) for name, (path, unit) in LIMIT_VALUES.items()},

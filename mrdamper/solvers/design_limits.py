@@ -12,7 +12,9 @@ from dataclasses import dataclass
 from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, valve
 from mrdamper.solvers.checks import positive
+from mrdamper.solvers.fluid import CarlsonFluid
 from mrdamper.solvers.geometry import DESIGN_VARIABLES, MM
+from mrdamper.solvers.magnetic_materials import STEEL_RELATIVE_PERMEABILITY, FrohlichKennellySteel
 
 #: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
 COIL_FILL_FACTOR = 0.6
@@ -36,7 +38,9 @@ MAX_OUTER_DIAMETER_M = 80.0 * MM
 class DesignLimits:
     """What a design must keep: the coil current I_max (A, 0 < I <= 2 A of (4.34)), the gap and
     steel flux densities at I_max (T), the coil current density at I_max (A/m^2) and the outer
-    diameter 2 (R + g + t) (m)."""
+    diameter 2 (R + g + t) (m); and what those are computed with: the coil's fill factor, the
+    envelope, the steel's B-H curve (initial relative permeability, saturation polarization J_s
+    in T) and the fluid's iron volume fraction."""
 
     max_current_a: float = valve.MAX_CURRENT_A
     max_gap_flux_density_t: float = MAX_GAP_FLUX_DENSITY_T
@@ -48,6 +52,15 @@ class DesignLimits:
     #: (low, high) of R, Rc, L, g and t in m (geometry.DESIGN_VARIABLES' order): the envelope the
     #: design is searched in (None: optimization.DESIGN_ENVELOPE_M)
     envelope_m: tuple[tuple[float, float], ...] | None = None
+    steel_relative_permeability: float = STEEL_RELATIVE_PERMEABILITY
+    steel_polarization_t: float = FrohlichKennellySteel.saturation_polarization_t
+    fluid_volume_fraction: float = CarlsonFluid.volume_fraction
+
+    @property
+    def steel(self) -> FrohlichKennellySteel:
+        """The steel of the B-H circuit (Frohlich-Kennelly with these two numbers)."""
+        return FrohlichKennellySteel(initial_relative_permeability=self.steel_relative_permeability,
+                                     saturation_polarization_t=self.steel_polarization_t)
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
@@ -58,6 +71,10 @@ class DesignLimits:
             positive(name, getattr(self, name))
         if not 0.0 < self.coil_fill_factor <= 1.0:
             raise ParameterError(f"must be in (0, 1], got {self.coil_fill_factor!r}", element="coil_fill_factor")
+        self.steel  # noqa: B018 - its own checks of the two numbers, naming them
+        if not 0.0 < self.fluid_volume_fraction < 0.6:
+            raise ParameterError(f"must be between 0 and 0.6, got {self.fluid_volume_fraction!r}",
+                                 element="fluid_volume_fraction")
         box = self.envelope_m
         if box is not None and (len(box) != len(DESIGN_VARIABLES) or not all(0.0 < lo < hi for lo, hi in box)):
             raise ParameterError(f"must be {len(DESIGN_VARIABLES)} bands 0 < low < high (m) of "

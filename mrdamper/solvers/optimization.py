@@ -38,6 +38,7 @@ box, no steel or coil constraint) is kept for the reproduction.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
 import time
@@ -53,6 +54,7 @@ from mrdamper.solvers.checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
 from mrdamper.solvers.design_limits import COIL_FILL_FACTOR, DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
 from mrdamper.solvers.fluid import FluidModel
+from mrdamper.solvers.magnetic_materials import FrohlichKennellySteel
 from mrdamper.solvers.geometry import (
     DEFAULT_BOUNDS_M,
     DESIGN_VARIABLES,
@@ -138,6 +140,10 @@ class DesignProblem:
     max_outer_diameter_m: float | None = None
     #: bounds on the coil width z when the search chooses it too, m (None: z is the base's, as in the thesis)
     coil_width_bounds_m: tuple[float, float] | None = None
+    #: the B-H circuit's steel (None: Frohlich-Kennelly low-carbon steel) and the fluid's iron volume
+    #: fraction (None: the fluid's own), for the nonlinear circuit
+    steel: FrohlichKennellySteel | None = None
+    fluid_volume_fraction: float | None = None
 
     def __post_init__(self) -> None:
         if not 0.0 < self.max_current_a <= valve.MAX_CURRENT_A:
@@ -218,6 +224,8 @@ def saturation_aware_problem(
         max_outer_diameter_m=limits.max_outer_diameter_m,
         coil_fill_factor=limits.coil_fill_factor,
         coil_width_bounds_m=COIL_WIDTH_ENVELOPE_M,
+        steel=limits.steel,
+        fluid_volume_fraction=limits.fluid_volume_fraction,
     )
 
 
@@ -261,10 +269,13 @@ def evaluate(
     """
     fluid = calibrated_fluid() if fluid is None else fluid
     problem = DesignProblem() if problem is None else problem
+    phi = problem.fluid_volume_fraction
+    if phi is not None and getattr(fluid, "volume_fraction", phi) != phi:
+        fluid = dataclasses.replace(fluid, volume_fraction=phi)  # type: ignore[type-var]
     off = valve.damper_force(geometry, 0.0, problem.velocity_m_per_s, fluid=fluid)
     on = valve.damper_force(
         geometry, problem.max_current_a, problem.velocity_m_per_s, fluid=fluid,
-        magnetic_model=problem.magnetic_model,
+        magnetic_model=problem.magnetic_model, steel=problem.steel,
     )
     j_coil = coil_current_density(geometry, problem.max_current_a, fill_factor=problem.coil_fill_factor)
     fluid_model = fluid

@@ -116,14 +116,16 @@ def test_the_envelope_is_the_model_s_for_the_verdict_and_the_optimizer():
     narrower = Evaluator().evaluate(model, {"MRDamper.Geometry.gap_max": 1.2e-3}).values
     assert narrower["PAR-ENVELOPE.min_margin"].value == pytest.approx(1.2e-3 - 1.3e-3, rel=1e-9)
     paths = [path for path, _ in LIMIT_VALUES.values()]
-    limits = dict(zip(paths, (2.0, 1.5, 1.5, 0.08, 12e6, 0.6), strict=True))
+    limits = dict(zip(paths, (2.0, 1.5, 1.5, 0.08, 12e6, 0.6, 1600.0, 1.6, 0.28), strict=True))
 
     def read(path: str, unit: str) -> float:  # the model's values and the requirements' thresholds, in SI
         if path == "MRDamper.Geometry.gap_max":
             return 1.2e-3
         return limits[path] if path in limits else model.element(path).default
 
-    assert design_limits(read).envelope_m[3] == (0.8e-3, 1.2e-3)  # (low, high) of g, the fourth variable
+    read_limits = design_limits(read)
+    assert read_limits.envelope_m[3] == (0.8e-3, 1.2e-3)  # (low, high) of g, the fourth variable
+    assert (read_limits.steel_polarization_t, read_limits.fluid_volume_fraction) == (1.6, 0.28)  # the B-H circuit's
 
 
 @pytest.mark.parametrize("setting", ["Controller.lag", "Controller.max_current", "Controller.skyhook_damping"])

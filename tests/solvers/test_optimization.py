@@ -177,3 +177,15 @@ def test_an_unknown_magnetic_model_in_the_problem_is_rejected():
     with pytest.raises(ParameterError) as info:
         opt.DesignProblem(magnetic_model="fem")
     assert info.value.element == "magnetic_model"
+
+
+def test_the_design_problem_takes_the_steel_and_the_fluid_of_its_limits():
+    # a review found the optimizer on the default steel and fluid whatever the model said
+    geometry = opt.optimized_geometry()
+    default = opt.evaluate(geometry, opt.saturation_aware_problem())
+    softer = opt.saturation_aware_problem(limits=design_limits.DesignLimits(steel_polarization_t=1.6))
+    thinner = opt.saturation_aware_problem(limits=design_limits.DesignLimits(fluid_volume_fraction=0.28))
+    assert softer.steel.saturation_polarization_t == 1.6 and thinner.fluid_volume_fraction == 0.28
+    for problem in (softer, thinner):
+        moved = opt.evaluate(geometry, problem)
+        assert moved.margins["on_state_force_N"] < default.margins["on_state_force_N"] - 50.0
