@@ -2,7 +2,8 @@
 density (with the coil's fill factor it is computed with) and package diameter, one
 :class:`DesignLimits` for the saturation-aware search and its chance-constrained rerun. The
 defaults are the built-in project's requirement thresholds (REQ-CMP-002/003/005/006), coil
-current and fill factor; the project's variant generators pass its own.
+current and fill factor; the project's variant generators pass its own. With the two measures
+the limits are judged by: the coil current density and the outer diameter.
 """
 
 from __future__ import annotations
@@ -13,7 +14,7 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import magnetic, valve
 from mrdamper.solvers.checks import positive
 from mrdamper.solvers.fluid import CarlsonFluid
-from mrdamper.solvers.geometry import DESIGN_VARIABLES, MM
+from mrdamper.solvers.geometry import DESIGN_VARIABLES, MM, DamperGeometry
 from mrdamper.solvers.magnetic_materials import STEEL_RELATIVE_PERMEABILITY, FrohlichKennellySteel
 
 #: Copper fill factor of the coil window: round enamelled wire, layer wound (0.5-0.7 usual; 0.6).
@@ -81,7 +82,26 @@ class DesignLimits:
                                  f"{', '.join(DESIGN_VARIABLES)}, got {box!r}", element="envelope_m")
 
 
+def coil_current_density(
+    geometry: DamperGeometry, current_a: float, *, fill_factor: float = COIL_FILL_FACTOR
+) -> float:
+    """Current density in the copper of the coil, A/m^2: N I / (k (R - Rc) z).
+
+    The coil of figure 4.1 is wound on the core (radius Rc) up to the piston radius R over
+    the coil width z, so its window is (R - Rc) z and the copper takes a fraction k of it.
+    """
+    if not 0.0 < fill_factor <= 1.0:
+        raise ParameterError(f"must be in (0, 1], got {fill_factor!r}", element="fill_factor")
+    window = (geometry.piston_radius_m - geometry.core_radius_m) * geometry.coil_width_m
+    return geometry.coil_turns * abs(current_a) / (fill_factor * window)
+
+
+def outer_diameter(geometry: DamperGeometry) -> float:
+    """Outer diameter of the damper body 2 (R + g + t), m."""
+    return 2.0 * (geometry.piston_radius_m + geometry.gap_m + geometry.cylinder_thickness_m)
+
+
 DEFAULT_LIMITS = DesignLimits()
 
 __all__ = ["COIL_FILL_FACTOR", "DEFAULT_LIMITS", "MAX_COIL_CURRENT_DENSITY_A_PER_M2", "MAX_GAP_FLUX_DENSITY_T",
-           "MAX_OUTER_DIAMETER_M", "MAX_STEEL_FLUX_DENSITY_T", "DesignLimits"]
+           "MAX_OUTER_DIAMETER_M", "MAX_STEEL_FLUX_DENSITY_T", "DesignLimits", "coil_current_density", "outer_diameter"]

@@ -52,7 +52,8 @@ from mrdamper.errors import ParameterError
 from mrdamper.solvers import spring, valve
 from mrdamper.solvers.checks import positive
 from mrdamper.solvers.calibration import calibrated_fluid, thesis_geometry
-from mrdamper.solvers.design_limits import COIL_FILL_FACTOR, DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits
+from mrdamper.solvers.design_limits import (COIL_FILL_FACTOR, DEFAULT_LIMITS, MAX_GAP_FLUX_DENSITY_T, DesignLimits,
+                                            coil_current_density, outer_diameter)
 from mrdamper.solvers.fluid import FluidModel
 from mrdamper.solvers.magnetic_materials import FrohlichKennellySteel
 from mrdamper.solvers.geometry import (
@@ -96,20 +97,6 @@ DESIGN_ENVELOPE_M = MappingProxyType(
 #: the calibration's 10 mm is the thesis piston's coil). A wider window lets the core grow without
 #: crowding the copper; its cost is the viscous length 2L + z of (4.29), limited by the off-state cap.
 COIL_WIDTH_ENVELOPE_M = (5.0 * MM, 30.0 * MM)
-
-
-def coil_current_density(
-    geometry: DamperGeometry, current_a: float, *, fill_factor: float = COIL_FILL_FACTOR
-) -> float:
-    """Current density in the copper of the coil, A/m^2: N I / (k (R - Rc) z).
-
-    The coil of figure 4.1 is wound on the core (radius Rc) up to the piston radius R over
-    the coil width z, so its window is (R - Rc) z and the copper takes a fraction k of it.
-    """
-    if not 0.0 < fill_factor <= 1.0:
-        raise ParameterError(f"must be in (0, 1], got {fill_factor!r}", element="fill_factor")
-    window = (geometry.piston_radius_m - geometry.core_radius_m) * geometry.coil_width_m
-    return geometry.coil_turns * abs(current_a) / (fill_factor * window)
 
 
 # ---------------------------------------------------------------- design problem
@@ -227,11 +214,6 @@ def saturation_aware_problem(
         steel=limits.steel,
         fluid_volume_fraction=limits.fluid_volume_fraction,
     )
-
-
-def outer_diameter(geometry: DamperGeometry) -> float:
-    """Outer diameter of the damper body 2 (R + g + t), m."""
-    return 2.0 * (geometry.piston_radius_m + geometry.gap_m + geometry.cylinder_thickness_m)
 
 
 @dataclass(frozen=True)
