@@ -123,7 +123,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         with _sigterm_raises():
             code = command.run(args)
-            sys.stdout.flush()  # here, not at exit: a reader that has gone is then this command's broken pipe
+            if sys.stdout is not None:  # None: started with standard output closed
+                sys.stdout.flush()  # here, not at exit: a reader that has gone is then this command's broken pipe
             return code
     except MrdamperError as err:
         return _report(*(p.render() for p in getattr(err, "problems", [err])), debug=args.debug)
