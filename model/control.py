@@ -37,6 +37,11 @@ SIMULATION = {"duration": positive_input("duration", "s"), "dt": positive_input(
 # the band a step response is counted settled within (a fraction of the step height): the model's
 SETTLING_INPUT = {"settling_band": ""}
 SETTLING_BINDING = {"settling_band": "QuarterCar.settling_band"}
+
+
+def without_band(calls: Sequence[Mapping[str, Any]]) -> list[dict[str, Any]]:
+    """The calls without their settling band: what the runs take (the band only judges them)."""
+    return [{k: v for k, v in call.items() if k not in SETTLING_INPUT} for call in calls]
 # the controller's settings (values of the Controller block): model name -> (unit, solver keyword)
 SETTINGS = {"lag": ("s", "lag_s"), "skyhook_damping": ("N*s/m", "skyhook_ns_per_m"),
             "groundhook_damping": ("N*s/m", "groundhook_ns_per_m"), "max_current": ("A", "max_current_a"),
@@ -135,9 +140,8 @@ def _closed_loop_step(settling_band: float, **call: Any) -> Outcome:
 
 def _closed_loop_step_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome | Exception]:
     """:func:`_closed_loop_step` of each call (a call whose inputs fail is returned as its exception)."""
-    plain = [{k: v for k, v in call.items() if k != "settling_band"} for call in calls]
     return [found if isinstance(found, Exception) else _settled_within(found, call["settling_band"])
-            for call, found in zip(calls, _closed_loop_batch(plain), strict=True)]
+            for call, found in zip(calls, _closed_loop_batch(without_band(calls)), strict=True)]
 
 
 RUN_INPUTS = ("road", "controller", "duration", "dt")  # what the calls of one kernel call share

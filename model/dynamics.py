@@ -20,7 +20,7 @@ from mrdamper.solvers.semi_active import bouc_wen_numbers
 from mrdamper.sysml.elements import ConstraintBlock, Outcome
 
 from .blocks import block_input, constraint
-from .control import CAR_BINDINGS, CAR_INPUTS, SETTLING_BINDING, SETTLING_INPUT, SIMULATION
+from .control import CAR_BINDINGS, CAR_INPUTS, SETTLING_BINDING, SETTLING_INPUT, SIMULATION, without_band
 from .control import quarter_car as car_params
 from .damper_models import MR_DAMPER, make_damper
 from .scenario import make_road
@@ -113,7 +113,7 @@ def _step_response(road: dict[str, float | str], settling_band: float, **scenari
 
 
 def _step_response_batch(calls: Sequence[Mapping[str, Any]]) -> list[Outcome]:
-    runs = _simulate_batch([{k: v for k, v in call.items() if k != "settling_band"} for call in calls])
+    runs = _simulate_batch(without_band(calls))
     return [_step_outcome(call["road"], response, call["settling_band"]) for call, response in
             zip(calls, runs, strict=True)]
 

@@ -9,6 +9,7 @@ a folder of other files, which replacing would delete.
 from __future__ import annotations
 
 import os
+import re
 import shutil
 import signal
 import tempfile
@@ -88,6 +89,17 @@ def write_text(target: str | Path, text: str) -> Path:
     with atomic_path(target) as tmp:
         tmp.write_text(text, encoding="utf-8", newline="\n")
     return Path(target)
+
+
+# the names of what this module writes beside a target: ``.<name>.<random>.new``/``.old``/``.probe``
+# (folders) and ``.<name>.<random>.tmp<suffix>`` (files)
+_STAGED = re.compile(r"^\.(?P<name>.+)\.[A-Za-z0-9_]{8}\.(?:new|old|probe|tmp(?:\.[^.]+)?)$")
+
+
+def target_of(path: Path) -> Path:
+    """The target a temporary path of this module stands beside (``path`` itself if it is none)."""
+    staged = _STAGED.match(path.name)
+    return path.with_name(staged["name"]) if staged else path
 
 
 def write_texts(texts: Mapping[Path, str]) -> list[Path]:

@@ -14,7 +14,6 @@ from __future__ import annotations
 import argparse
 import contextlib
 import os
-import re
 import signal
 import sys
 import traceback
@@ -193,18 +192,12 @@ def _pipe_closed() -> int:
     return PIPE_CLOSED
 
 
-# the temporary names mrdamper.atomic gives what it writes, beside the target
-_STAGING = re.compile(r"^\.(?P<name>.+)\.[A-Za-z0-9_]{8}\.(?:new|old|probe|tmp(?:\.[^.]+)?)$")
-
-
 def _os_message(err: OSError) -> str:
     """``<path>: <reason>`` of a file error, the path of what was being written rather than the
-    temporary name beside it (``.<name>.<random>.new``)."""
-    where = Path(os.fsdecode(err.filename))
-    staged = _STAGING.match(where.name)
-    if staged:
-        where = where.with_name(staged["name"])
-    return f"{where}: cannot be written or read: {err.strerror or err}"
+    temporary name beside it (:func:`mrdamper.atomic.target_of`)."""
+    from mrdamper.atomic import target_of  # noqa: PLC0415 - only on this error path
+
+    return f"{target_of(Path(os.fsdecode(err.filename)))}: cannot be written or read: {err.strerror or err}"
 
 
 def _report(*messages: str, debug: bool) -> int:

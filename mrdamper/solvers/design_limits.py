@@ -72,10 +72,8 @@ class DesignLimits:
             positive(name, getattr(self, name))
         if not 0.0 < self.coil_fill_factor <= 1.0:
             raise ParameterError(f"must be in (0, 1], got {self.coil_fill_factor!r}", element="coil_fill_factor")
-        self.steel  # noqa: B018 - its own checks of the two numbers, naming them
-        if not 0.0 < self.fluid_volume_fraction < 0.6:
-            raise ParameterError(f"must be between 0 and 0.6, got {self.fluid_volume_fraction!r}",
-                                 element="fluid_volume_fraction")
+        self.steel  # noqa: B018 - the materials' own checks of their numbers, naming them
+        CarlsonFluid(volume_fraction=self.fluid_volume_fraction)
         box = self.envelope_m
         if box is not None and (len(box) != len(DESIGN_VARIABLES) or not all(0.0 < lo < hi for lo, hi in box)):
             raise ParameterError(f"must be {len(DESIGN_VARIABLES)} bands 0 < low < high (m) of "

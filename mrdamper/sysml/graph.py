@@ -13,7 +13,7 @@ from collections.abc import Iterator
 import networkx as nx
 
 from mrdamper.errors import ModelError
-from mrdamper.sysml.names import closest
+from mrdamper.sysml.names import did_you_mean
 from mrdamper.sysml.elements import (
     Block,
     ConstraintBlock,
@@ -269,9 +269,7 @@ class SystemModel:
             return found.pop()
         if found:
             raise ModelError(f"ambiguous path; matches {', '.join(sorted(found))}", element=path)
-        match = closest(path.lower(), folded)  # case folded, as the match; suggested as the id is written
-        close = folded[match] if match else None
-        raise ModelError("no element or part path of that name" + (f" (did you mean {close!r}?)" if close else ""),
+        raise ModelError("no element or part path of that name" + did_you_mean(path, self.graph, fold=True),
                          element=path)
 
     def roots(self) -> list[str]:

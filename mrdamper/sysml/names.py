@@ -6,15 +6,17 @@ import difflib
 from collections.abc import Iterable
 
 
-def closest(name: str, known: Iterable[str]) -> str | None:
-    """The known name closest to ``name`` (difflib ratio at least 0.75), or None."""
-    close = difflib.get_close_matches(name, [str(k) for k in known], n=1, cutoff=0.75)
-    return close[0] if close else None
+def closest(name: str, known: Iterable[str], *, fold: bool = False) -> str | None:
+    """The known name closest to ``name`` (difflib ratio at least 0.75), or None; with ``fold``,
+    compared case-folded and returned as it is written."""
+    written = {(str(k).lower() if fold else str(k)): str(k) for k in known}
+    close = difflib.get_close_matches(name.lower() if fold else name, list(written), n=1, cutoff=0.75)
+    return written[close[0]] if close else None
 
 
-def did_you_mean(name: str, known: Iterable[str]) -> str:
-    """`` (did you mean 'X'?)`` for the closest known id, or an empty string."""
-    close = closest(name, known)
+def did_you_mean(name: str, known: Iterable[str], *, fold: bool = False) -> str:
+    """`` (did you mean 'X'?)`` for the closest known id (see :func:`closest`), or an empty string."""
+    close = closest(name, known, fold=fold)
     return f" (did you mean {close!r}?)" if close else ""
 
 
